@@ -1,0 +1,20 @@
+"""mhdscram: optimal design of a scramjet with a post-combustor MHD generator.
+
+The quasi-one-dimensional engine model of Mundis (2007), written once for
+floats and CasADi symbols, validated against the thesis' tables.
+"""
+
+__version__ = "0.1.0"
+
+from .atmosphere import FlightCondition, flight_condition
+from .components.inlet import InletResult, inlet, oblique_shock
+from .errors import MhdscramError, ModelLimitError
+from .geometry import Geometry
+from .state import FlowState
+from .thermo import Mixture, PerfectGas, ThermoOptions, air
+
+__all__ = [
+    "FlightCondition", "FlowState", "Geometry", "InletResult", "MhdscramError",
+    "Mixture", "ModelLimitError", "PerfectGas", "ThermoOptions", "air",
+    "flight_condition", "inlet", "oblique_shock",
+]

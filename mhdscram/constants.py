@@ -1,0 +1,16 @@
+"""Physical constants of the thesis model (appendix A; thesis-reading.md)."""
+
+R_UNIVERSAL = 8314.4
+"""Universal gas constant [J/(kmol K)], as in the thesis code."""
+
+G0 = 9.81
+"""Sea-level gravity [m/s^2], used by the atmosphere and every specific impulse."""
+
+ATM = 101325.0
+"""One standard atmosphere [Pa]: sea-level pressure and the flight dynamic pressure q0."""
+
+T_SEA_LEVEL = 288.16
+"""Sea-level temperature of the thesis atmosphere [K]."""
+
+EARTH_RADIUS = 6.356766e6
+"""Earth radius for geopotential -> geometric altitude [m]."""

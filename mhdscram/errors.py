@@ -1,0 +1,20 @@
+"""Exceptions a user can act on."""
+
+from __future__ import annotations
+
+
+class MhdscramError(Exception):
+    """Base class of every error mhdscram raises on purpose."""
+
+
+class ModelLimitError(MhdscramError, ValueError):
+    """The model cannot represent this case (choked duct, detached shock, ...).
+
+    Attributes name the ``component``, the ``position`` in it and the ``reason``.
+    """
+
+    def __init__(self, component: str, position: str, reason: str):
+        self.component = component
+        self.position = position
+        self.reason = reason
+        super().__init__(f"{component} ({position}): {reason}")

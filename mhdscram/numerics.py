@@ -1,0 +1,220 @@
+"""One code path for floats, numpy arrays and CasADi symbols.
+
+Every physics function in mhdscram is written once, against the functions of
+this module, and then works unchanged on Python floats, numpy arrays and
+CasADi ``SX``/``MX`` expressions. This is the only module (with the solvers
+built on it) that needs to know which kind of number it is holding.
+
+The module offers
+
+* elementary functions (``sqrt``, ``exp``, ``tan``, ...) dispatched on the
+  argument type;
+* ``where`` (a switch that stays symbolic) and exact ``fmax``/``fmin``;
+* smooth replacements for kinks whose softness is stated in the units of the
+  argument (``smooth_max``, ``smooth_min``, ``blend``), for optimisation;
+* ``newton``, a fixed number of unrolled Newton steps for one scalar unknown
+  (symbolic-friendly refinement of a good explicit guess);
+* ``ImplicitSolver``, a CasADi ``rootfinder`` built once and called on
+  floats, arrays or ``MX``, so derivatives flow through the implicit function.
+"""
+
+from __future__ import annotations
+
+from typing import Callable, Sequence
+
+import casadi as ca
+import numpy as np
+
+_SYMBOLIC = (ca.SX, ca.MX)
+_CASADI = (ca.SX, ca.MX, ca.DM)
+
+
+def is_casadi(*values) -> bool:
+    """True if any value is a CasADi matrix (SX, MX or DM)."""
+    return any(isinstance(v, _CASADI) for v in values)
+
+
+def is_symbolic(*values) -> bool:
+    """True if any value is a CasADi symbolic expression (SX or MX)."""
+    return any(isinstance(v, _SYMBOLIC) for v in values)
+
+
+def _dispatch(numpy_fn, casadi_fn, name):
+    def fn(*args):
+        if is_casadi(*args):
+            return casadi_fn(*args)
+        return numpy_fn(*args)
+
+    fn.__name__ = name
+    fn.__doc__ = f"``{name}`` on floats, numpy arrays or CasADi expressions."
+    return fn
+
+
+sqrt = _dispatch(np.sqrt, ca.sqrt, "sqrt")
+exp = _dispatch(np.exp, ca.exp, "exp")
+log = _dispatch(np.log, ca.log, "log")
+sin = _dispatch(np.sin, ca.sin, "sin")
+cos = _dispatch(np.cos, ca.cos, "cos")
+tan = _dispatch(np.tan, ca.tan, "tan")
+arcsin = _dispatch(np.arcsin, ca.asin, "arcsin")
+arccos = _dispatch(np.arccos, ca.acos, "arccos")
+arctan = _dispatch(np.arctan, ca.atan, "arctan")
+arctan2 = _dispatch(np.arctan2, ca.atan2, "arctan2")
+tanh = _dispatch(np.tanh, ca.tanh, "tanh")
+fabs = _dispatch(np.abs, ca.fabs, "fabs")
+fmax = _dispatch(np.maximum, ca.fmax, "fmax")
+fmin = _dispatch(np.minimum, ca.fmin, "fmin")
+
+
+def cot(x):
+    """Cotangent."""
+    return 1.0 / tan(x)
+
+
+def where(condition, if_true, if_false):
+    """Elementwise ``if_true if condition else if_false``.
+
+    Exact (not smooth): on CasADi input it is ``if_else``, whose derivative
+    jumps where the condition flips. Both branches are evaluated.
+    """
+    if is_casadi(condition, if_true, if_false):
+        return ca.if_else(condition, if_true, if_false)
+    out = np.where(condition, if_true, if_false)
+    return out[()] if out.ndim == 0 else out
+
+
+def smooth_max(a, b, softness):
+    """Smooth maximum of ``a`` and ``b``.
+
+    ``0.5 (a + b + sqrt((a - b)^2 + softness^2))``: infinitely differentiable,
+    above ``max(a, b)`` by ``softness / 2`` where ``a = b`` and by less than
+    ``softness^2 / (4 |a - b|)`` elsewhere. ``softness`` has the units of
+    ``a`` and ``b``.
+    """
+    return 0.5 * (a + b + sqrt((a - b) ** 2 + softness**2))
+
+
+def smooth_min(a, b, softness):
+    """Smooth minimum of ``a`` and ``b``; mirror image of :func:`smooth_max`."""
+    return 0.5 * (a + b - sqrt((a - b) ** 2 + softness**2))
+
+
+def step(x, at, width):
+    """Smooth unit step ``0.5 (1 + tanh((x - at) / width))``.
+
+    ``width`` has the units of ``x``; the step rises from 12% to 88% over
+    ``at -/+ width``.
+    """
+    return 0.5 * (1.0 + tanh((x - at) / width))
+
+
+def blend(x, at, width, above, below):
+    """Smooth switch between ``below`` (x << at) and ``above`` (x >> at)."""
+    w = step(x, at, width)
+    return w * above + (1.0 - w) * below
+
+
+def newton(residual: Callable, derivative: Callable, x0, iterations: int):
+    """Refine ``x0`` with a fixed number of Newton steps on ``residual(x) = 0``.
+
+    Unrolled, so the result is an ordinary expression on any input type; use
+    it where an explicit guess is already close (quadratic convergence then
+    reaches machine precision in a few steps).
+    """
+    x = x0
+    for _ in range(iterations):
+        x = x - residual(x) / derivative(x)
+    return x
+
+
+def fails(ok) -> bool:
+    """True where a numeric check ``ok`` is false (anywhere, for arrays).
+
+    Symbolic checks cannot be decided and never fail: model-limit errors are
+    raised on numbers, and symbolic (optimisation) paths carry constraints.
+    """
+    if is_symbolic(ok):
+        return False
+    return not bool(np.all(np.asarray(ok, dtype=bool)))
+
+
+def stack(values: Sequence):
+    """Stack scalars (floats, arrays or CasADi) into one column / 2-D array."""
+    if is_casadi(*values):
+        return ca.vertcat(*values)
+    return np.stack(np.broadcast_arrays(*[np.asarray(v, dtype=float) for v in values]))
+
+
+def to_float(value):
+    """Turn a 1x1 CasADi DM or numpy scalar into a Python float; leave others."""
+    if isinstance(value, ca.DM):
+        return float(value) if value.numel() == 1 else np.array(value).ravel()
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        return float(value)
+    return value
+
+
+class ImplicitSolver:
+    """``x = solve(x0, p)`` such that ``residual(x, p) = 0``: a CasADi rootfinder.
+
+    Built once from a residual written in SX, it is called with floats, numpy
+    arrays (one solve per element, through ``Function.map``) or ``MX``
+    expressions (the solve stays symbolic and CasADi differentiates through
+    it by the implicit function theorem).
+
+    Parameters
+    ----------
+    name : str
+        Name of the CasADi function (shows in error messages).
+    residual : callable
+        ``residual(x, p) -> g`` on SX column vectors, ``len(g) == nx``.
+    nx, np_ : int
+        Number of unknowns and of parameters.
+    tolerance : float
+        Absolute tolerance on the (scaled) residual.
+    """
+
+    def __init__(self, name: str, residual: Callable, nx: int, np_: int,
+                 tolerance: float = 1e-13, max_iter: int = 50):
+        x = ca.SX.sym("x", nx)
+        p = ca.SX.sym("p", np_)
+        g = ca.Function(f"{name}_residual", [x, p], [residual(x, p)])
+        self.name = name
+        self.nx = nx
+        self.function = ca.rootfinder(
+            name, "newton", g,
+            {"abstol": tolerance, "max_iter": max_iter, "error_on_fail": True},
+        )
+
+    def __call__(self, x0, p):
+        """Solve from the guess ``x0`` (length nx) at parameters ``p`` (length np_)."""
+        x0s, ps = stack(x0), stack(p)
+        if is_symbolic(x0s, ps):
+            if isinstance(x0s, ca.SX) or isinstance(ps, ca.SX):
+                raise TypeError(
+                    f"{self.name}: an implicit solve cannot take SX input; "
+                    "call it with MX symbols (or floats)")
+            out = self.function(x0s, ps)
+            return [out[i] for i in range(self.nx)]
+        x0a, pa = np.asarray(x0s, dtype=float), np.asarray(ps, dtype=float)
+        if x0a.ndim == 1 and pa.ndim == 1:
+            out = np.array(self.function(x0a, pa)).ravel()
+            return [float(v) for v in out]
+        shape = np.broadcast_shapes(x0a.shape[1:], pa.shape[1:])
+        n = int(np.prod(shape))
+        x0b = np.broadcast_to(x0a.reshape(self.nx, *x0a.shape[1:]),
+                              (self.nx, *shape)).reshape(self.nx, n)
+        pb = np.broadcast_to(pa.reshape(pa.shape[0], *pa.shape[1:]),
+                             (pa.shape[0], *shape)).reshape(pa.shape[0], n)
+        out = np.array(self.function.map(n)(x0b, pb))
+        return [out[i].reshape(shape) for i in range(self.nx)]
+
+
+_SOLVERS: dict = {}
+
+
+def cached_solver(kind: str, key, build: Callable[[], ImplicitSolver]) -> ImplicitSolver:
+    """The solver of ``kind`` for ``key`` (e.g. a gas), built by ``build()`` once."""
+    if (kind, key) not in _SOLVERS:
+        _SOLVERS[kind, key] = build()
+    return _SOLVERS[kind, key]

@@ -1,0 +1,74 @@
+"""The numerics layer: dispatch, smooth kinks, Newton, implicit solves."""
+
+import casadi as ca
+import numpy as np
+import pytest
+
+from mhdscram import numerics as nx
+
+
+@pytest.mark.parametrize("fn", [nx.sqrt, nx.exp, nx.log, nx.sin, nx.cos, nx.tan,
+                                nx.arctan, nx.tanh, nx.fabs, nx.cot])
+def test_elementary_functions_agree_on_floats_arrays_and_symbols(fn):
+    x = 0.7
+    sym = ca.SX.sym("x")
+    f = ca.Function("f", [sym], [fn(sym)])
+    assert float(f(x)) == pytest.approx(fn(x), rel=1e-14)
+    assert np.allclose(fn(np.array([x, 0.3])), [fn(x), fn(0.3)], rtol=1e-14)
+
+
+def test_where_is_exact_and_stays_symbolic():
+    assert nx.where(2.0 > 1.0, 3.0, 4.0) == 3.0
+    assert isinstance(nx.where(2.0 > 1.0, 3.0, 4.0), float)
+    assert np.array_equal(nx.where(np.array([0.0, 2.0]) > 1.0, 1.0, -1.0), [-1.0, 1.0])
+    x = ca.MX.sym("x")
+    f = ca.Function("f", [x], [nx.where(x > 1.0, x**2, -x)])
+    assert float(f(3.0)) == 9.0 and float(f(0.5)) == -0.5
+
+
+def test_smooth_max_bounds_stated_in_the_docstring():
+    s = 0.1
+    assert nx.smooth_max(1.0, 1.0, s) == pytest.approx(1.0 + s / 2)
+    for a, b in [(2.0, 1.0), (1.0, 3.0), (-5.0, -4.0)]:
+        excess = nx.smooth_max(a, b, s) - max(a, b)
+        assert 0.0 < excess < s**2 / (4 * abs(a - b))
+        assert nx.smooth_min(a, b, s) == pytest.approx(-nx.smooth_max(-a, -b, s))
+
+
+def test_blend_reaches_both_sides_and_is_half_at_the_switch():
+    assert nx.blend(1000.0, 1000.0, 50.0, 2.0, 1.0) == pytest.approx(1.5)
+    assert nx.blend(1500.0, 1000.0, 50.0, 2.0, 1.0) == pytest.approx(2.0, abs=1e-8)
+    assert nx.blend(500.0, 1000.0, 50.0, 2.0, 1.0) == pytest.approx(1.0, abs=1e-8)
+
+
+def test_newton_unrolled_reaches_machine_precision():
+    root = nx.newton(lambda x: x**2 - 2.0, lambda x: 2.0 * x, 1.5, 5)
+    assert root == pytest.approx(np.sqrt(2.0), rel=1e-15)
+
+
+def _cube_root_solver():
+    return nx.ImplicitSolver("cube_root", lambda x, p: x**3 - p, nx=1, np_=1)
+
+
+def test_implicit_solver_on_floats_arrays_and_mx_with_derivatives():
+    solve = _cube_root_solver()
+    (x,) = solve([1.0], [8.0])
+    assert x == pytest.approx(2.0, rel=1e-13)
+    (xs,) = solve([np.ones(3)], [np.array([1.0, 8.0, 27.0])])
+    assert np.allclose(xs, [1.0, 2.0, 3.0], rtol=1e-13)
+    p = ca.MX.sym("p")
+    (xm,) = solve([1.0], [p])
+    dfun = ca.Function("d", [p], [ca.jacobian(xm, p)])
+    # d(p^(1/3))/dp = 1 / (3 p^(2/3)) = 1/12 at p = 8
+    assert float(dfun(8.0)) == pytest.approx(1.0 / 12.0, rel=1e-10)
+
+
+def test_implicit_solver_refuses_sx_with_a_clear_message():
+    with pytest.raises(TypeError, match="MX"):
+        _cube_root_solver()([1.0], [ca.SX.sym("p")])
+
+
+def test_fails_only_decides_numbers():
+    assert nx.fails(np.array([1.0, -1.0]) > 0.0)
+    assert not nx.fails(np.array([1.0, 2.0]) > 0.0)
+    assert not nx.fails(ca.MX.sym("x") > 0.0)
