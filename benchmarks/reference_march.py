@@ -123,10 +123,11 @@ See the module docstring and the report; summary of the open choices made here:
    of the last step - one 1e-4 m step earlier; negligible).
 6. Areas: dA/A and c/A use the duct area at the middle of the step (as the code's
    y(x + dx/2)); open nozzle area = top + pseudo-surface, both at mid-step.
-7. Plume: pseudo-surface deflection solved (Newton, warm-started, bracketed) to 1e-10 of
+7. Plume: pseudo-surface deflection solved (Newton, warm-started, bracketed) to 1e-11 of
    the local pressure instead of the code's 0.5 % bisection; freestream oblique shock
    with (M0, gamma0); engine-side Prandtl-Meyer with the local gamma; deflection 0 when
-   P <= P0.
+   P <= P0.  plume_solver="thesis" reproduces the code's bisection (table 4.12 to
+   0.01 % instead of 0.1 %, full-engine Isp +0.9 s at M8).
 8. Thermal balance: code cascade (generator first, then combustor, extra coolant from
    100 K fresh fuel), started at T_t,f = 1000 K, stopped when |dT|/T <= 1e-3; results
    are those of the last march.  Choke angles are re-found from the input angles at
@@ -134,7 +135,18 @@ See the module docstring and the report; summary of the open choices made here:
 9. Generator choke rule: +0.2 deg on M < 1.02; ModelLimitError when the choke point
    moves upstream (the code's 'Expansion is not helping') or theta_M exceeds 45 deg.
 10. Ideal Isp (appendix C): gamma = 1.4, R_air, T0 of the trajectory,
-    dq = h_v f_st (per kg of air, the value implied by the eq. 6.1 fit constants).
+    dq = h_v f_st (per kg of air, the value implied by the eq. 6.1 fit constants; it
+    also puts ideal - model inside the 2615-2746 s band quoted in sec. 5.1, which
+    h_v f/(1+f) does not).
+11. dCp fixed point per step exactly as coded: first pass with dCp = 0 (old Cp, new
+    composition for R), then Cp re-evaluated at the end-of-step T (and composition)
+    until it changes by <= 1e-5 relative; the stored Cp is the one used in the last
+    pass, so Cp*Tt (the thesis total enthalpy) is conserved to round-off.
+12. Combustor choke rule steps 0.2 deg (text, sec. 3) rather than the code's 0.1 deg.
+    With choke_rule=False a component is marched as given and ModelLimitError is
+    raised only if M reaches 1 (the du/u formula is singular there).
+13. Closed-nozzle force uses the geometric areas at x = 0 and x = 1 m; open-nozzle
+    force sums mean absolute pressure x top-area change (eq. 4.6.2.12).
 """
 
 
@@ -746,20 +758,87 @@ class _Plume:
         return theta
 
 
-def march_nozzle(ent, fgas, fs, slope, dx=1e-4):
+class _ThesisPlume(_Plume):
+    """The appendix-A plume search, for comparison: bisection on the deflection in
+    [0, theta_prev] (40 deg at the first open station), nested bisections for the shock
+    angle (upper bound beta_prev, 68 deg first) and the Prandtl-Meyer Mach number, all to
+    the code's epsilon = 1e-5, stopped as soon as |P_exp - P_shock| <= 0.5 % of P.
+    With it table 4.12 is reproduced to ~0.01 % (the exact solve gives ~0.1 %)."""
+
+    def __init__(self, M0, g0, P0):
+        _Plume.__init__(self, M0, g0, P0)
+        self.theta_prev = None
+
+    def solve(self, P, M, Pt, g):
+        M0, g0, P0 = self.M0, self.g0, self.P0
+        eps = 1e-5
+        first = self.theta_prev is None
+        up = math.radians(40.0) if first else self.theta_prev
+        dn = 0.0
+        th = 0.5 * (up + dn)
+        gp = math.sqrt((g + 1.0) / (g - 1.0))
+        nu1 = _nu(M, gp)
+        m2 = M0 * M0
+
+        def fb(b):
+            return math.tan(th) - 2.0 / math.tan(b) * (m2 * math.sin(b) ** 2 - 1.0) / (
+                m2 * (g0 + math.cos(2.0 * b)) + 2.0)
+
+        b = 0.0
+        for _ in range(1000):
+            bup = math.radians(68.0) if first else self.beta
+            bdn = th
+            b = 0.5 * (bdn + bup)
+            while abs(fb(b)) > eps:
+                if fb(b) > 0.0:
+                    bdn = b
+                else:
+                    bup = b
+                b = 0.5 * (bdn + bup)
+                if abs(bup - bdn) / b < eps ** 2:
+                    break
+            v2 = th + nu1
+            lo, hi = 1.0, 20.0
+            me = 0.5 * (lo + hi)
+            while abs(v2 - _nu(me, gp)) > eps:
+                if v2 - _nu(me, gp) > 0.0:
+                    lo = me
+                else:
+                    hi = me
+                me = 0.5 * (lo + hi)
+                if abs(hi - lo) / me < eps ** 2:
+                    break
+            pexp = Pt / (1.0 + (g - 1.0) / 2.0 * me * me) ** (g / (g - 1.0))
+            psh = P0 * (1.0 + 2.0 * g0 / (g0 + 1.0) * ((M0 * math.sin(b)) ** 2 - 1.0))
+            pd = pexp - psh
+            if abs(pd) / P <= 0.005:
+                break
+            if pd < 0.0:
+                up = th
+            else:
+                dn = th
+            th = 0.5 * (up + dn)
+        self.theta_prev = th
+        self.beta = b
+        return th
+
+
+def march_nozzle(ent, fgas, fs, slope, dx=1e-4, plume_solver="exact"):
     """Nozzle march (sec. 4.6): adiabatic (eqs. 4.6.1-4.6.5), friction Cf 0.001.
 
     Closed section (first 25 %, 1 m): top wall rising with the slope of eq. 3.3, flat
     cowl, perimeter 2H + 2W; force eq. 4.6.1.2.  Open section: lower boundary is the
     plume pseudo-surface (sec. 4.6.2), perimeter W (eq. 4.6.2.9), area includes the plume;
-    force eq. 4.6.2.11-12 = sum of mean (absolute) pressure x top-area change."""
+    force eq. 4.6.2.11-12 = sum of mean (absolute) pressure x top-area change.
+    plume_solver: "exact" (default, tight Newton solve) or "thesis" (appendix-A bisection)."""
     n_total = int(round(L_NOZ / dx))
     n_closed = int(round(NOZ_CLOSED_FRACTION * L_NOZ / dx))
     R = fgas.R
     lo, hi = fgas.lo, fgas.hi
     W = WIDTH
     cf = CF_NOZ
-    plume = _Plume(fs["mach"], fs["gamma"], fs["pressure"])
+    plume_cls = _ThesisPlume if plume_solver == "thesis" else _Plume
+    plume = plume_cls(fs["mach"], fs["gamma"], fs["pressure"])
 
     T, u, P = ent["temperature"], ent["velocity"], ent["pressure"]
     cp = ent["cp"]
@@ -769,15 +848,13 @@ def march_nozzle(ent, fgas, fs, slope, dx=1e-4):
     H = ent["height"]          # total flow height (top wall to cowl/pseudo-surface)
     h_bottom = 0.0             # pseudo-surface drop below the cowl line
     u_in, P_in, A_in = u, P, W * H
-    f_closed = None
     f_open = 0.0
     t_max = T
     dh_top = slope * dx
     closed_state = None
     for i in range(n_total):
         if i == n_closed:
-            f_closed = 0.0  # placeholder, computed just below
-            closed_state = (u, P, W * H)
+            closed_state = (u, P, W * H)      # end of the closed section (x = 1 m)
         if i < n_closed:
             dh = dh_top
             c = 2.0 * (W + H)
@@ -890,14 +967,18 @@ def _station(mach, P, T, u, **extra):
 
 def run(mach, magnetic_field=0.5, load_factor=1.6, conductivity=100.0,
         generator_angle_deg=0.0, mhd=True, choke_rule=True, dx=1e-4,
-        atmosphere_grid=False, verbose=False):
+        atmosphere_grid=False, plume_solver="exact", verbose=False):
     """Run the complete thesis engine model at flight Mach number ``mach``.
 
     Sequence (sec. 4): freestream (4.1) -> inlet (4.2) -> thermal-balance loop around
     {fuel mixing, combustor (4.3), MHD generator (4.4), cascade (4.5)} -> nozzle (4.6)
     -> performance (sec. 5, eqs. 5.1-5.9).  With ``mhd=False`` the generator is the same
     duct with its EM interaction switched off.  Raises ModelLimitError when the flow
-    cannot be kept supersonic."""
+    cannot be kept supersonic.
+
+    Extra options (not in the thesis' input list): atmosphere_grid=True picks T0 at the
+    nearest 10 m grid point as the appendix code does; plume_solver="thesis" uses the
+    code's 0.5 %-tolerance plume bisection instead of the exact solve."""
     fs = freestream(mach, atmosphere_grid)
     inl = inlet(fs)
     s2 = inl["shock2"]
@@ -913,16 +994,12 @@ def run(mach, magnetic_field=0.5, load_factor=1.6, conductivity=100.0,
         # combustor with choke rule (sec. 4.3: +0.2 deg while M < 1.1)
         theta_b = 0.0
         while True:
-            comb = march_combustor(mix, gas, theta_b, u_burn, dx)
+            comb = march_combustor(mix, gas, theta_b, u_burn, dx,
+                                   M_CHOKE_COMB if choke_rule else 1.0 + 1e-9)
             if not comb["choked"]:
                 break
             if not choke_rule:
-                if comb["min_mach"] <= 1.0:
-                    raise ModelLimitError("combustor thermally choked (choke rule off)")
-                comb = march_combustor(mix, gas, theta_b, u_burn, dx, choke_mach=1.0 + 1e-9)
-                if comb["choked"]:
-                    raise ModelLimitError("combustor thermally choked (choke rule off)")
-                break
+                raise ModelLimitError("combustor thermally choked (choke rule off)")
             theta_b += DTHETA_CHOKE
             if theta_b > math.radians(45.0):
                 raise ModelLimitError("combustor cannot be unchoked")
@@ -932,16 +1009,13 @@ def run(mach, magnetic_field=0.5, load_factor=1.6, conductivity=100.0,
         theta_m = theta_m0
         x_choke_prev = -1.0
         while True:
-            if choke_rule:
-                gen = march_generator(gen_ent, fgas, theta_m, magnetic_field, conductivity,
-                                      load_factor, mhd, dx)
-            else:
-                gen = march_generator(gen_ent, fgas, theta_m, magnetic_field, conductivity,
-                                      load_factor, mhd, dx, choke_mach=1.0 + 1e-9)
-                if gen["choked"]:
-                    raise ModelLimitError("MHD generator choked (choke rule off)")
+            gen = march_generator(gen_ent, fgas, theta_m, magnetic_field, conductivity,
+                                  load_factor, mhd, dx,
+                                  M_CHOKE_GEN if choke_rule else 1.0 + 1e-9)
             if not gen["choked"]:
                 break
+            if not choke_rule:
+                raise ModelLimitError("MHD generator choked (choke rule off)")
             if gen["x_choke"] < x_choke_prev - 1e-12:
                 raise ModelLimitError(
                     "MHD generator cannot be unchoked: choke point moved upstream at "
@@ -949,7 +1023,9 @@ def run(mach, magnetic_field=0.5, load_factor=1.6, conductivity=100.0,
             x_choke_prev = gen["x_choke"]
             theta_m += DTHETA_CHOKE
             if theta_m > THETA_GEN_MAX:
-                raise ModelLimitError("MHD generator cannot be unchoked below 45 deg")
+                raise ModelLimitError(
+                    "MHD generator cannot be unchoked (model limit): M < 1.02 persists at "
+                    "x = %.4f m up to theta_M = 45 deg" % gen["x_choke"])
         bal = thermal_cascade(mix["mdot_total"], mix["mdot_fuel"], gen["q_wall"], comb["q_wall"])
         if verbose:
             print("balance iter %d: Tt_f,inj %.3f -> T_f,B %.3f" % (iterations, tt_fuel, bal["T_f_comb"]))
@@ -963,7 +1039,7 @@ def run(mach, magnetic_field=0.5, load_factor=1.6, conductivity=100.0,
     slope = (h_exit_top - (L_COMB * math.tan(theta_b) + L_GEN * math.tan(theta_m))) / L_NOZ
     noz_ent = dict(gen)
     noz_ent["mdot_total"] = mix["mdot_total"]
-    noz = march_nozzle(noz_ent, fgas, fs, slope, dx)
+    noz = march_nozzle(noz_ent, fgas, fs, slope, dx, plume_solver)
 
     mt, mf = mix["mdot_total"], mix["mdot_fuel"]
     f_comb = mt * (comb["velocity"] - mix["velocity"]) + comb["pressure"] * comb["height"] * WIDTH \
@@ -976,8 +1052,8 @@ def run(mach, magnetic_field=0.5, load_factor=1.6, conductivity=100.0,
     thrust = sum(forces.values())                                                  # eq. 5.1
     isp = thrust / (mf * G0)                                                       # eq. 5.2
     isp_bal = thrust / (bal["mdot_f_comb"] * G0)                                   # eq. 5.3
-    lorentz_power = -mt * gen["w_em"]                                              # eq. 5.4
-    electric_power = -mt * gen["q_em"]          # -j.E: power truly delivered to the load
+    lorentz_power = 0.0 - mt * gen["w_em"]                                            # eq. 5.4
+    electric_power = 0.0 - mt * gen["q_em"]          # -j.E: power truly delivered to the load
     u0 = fs["velocity"]
     mhd_isp = lorentz_power / (u0 * mf * G0)                                       # eq. 5.5
     mhd_isp_bal = lorentz_power / (u0 * bal["mdot_f_comb"] * G0)                   # eq. 5.6

@@ -112,27 +112,61 @@ def _cubic_coefficients(M1, theta, gamma):
     return m2, nx.tan(theta), a, b
 
 
-def shock_attached(M1, theta, gamma):
-    """True where a deflection ``theta`` at Mach ``M1`` gives an attached oblique shock."""
+def _cubic_terms(M1, theta, gamma):
+    """lambda^2 and chi of the trigonometric solution (chi = -1 at detachment)."""
     m2, t, a, b = _cubic_coefficients(M1, theta, gamma)
-    return (m2 - 1.0) ** 2 - 3.0 * a * b * t**2 > 0.0
+    lam2 = (m2 - 1.0) ** 2 - 3.0 * a * b * t**2
+    chi = ((m2 - 1.0) ** 3 - 9.0 * a * (a + 0.25 * (gamma + 1.0) * m2**2) * t**2) / nx.fmax(
+        lam2, 1e-300) ** 1.5
+    return lam2, chi
 
 
-def oblique_shock_angle(M1, theta, gamma, weak=True):
-    """Shock angle beta for deflection theta, in closed form.
+def shock_attached(M1, theta, gamma):
+    """True where a deflection ``theta`` at Mach ``M1`` gives an attached oblique shock.
+
+    Attached while the cubic has real weak and strong roots: lambda^2 > 0 and
+    chi > -1 (the two roots merge at chi = -1, the detachment angle).
+    """
+    lam2, chi = _cubic_terms(M1, theta, gamma)
+    return nx.logical_and(lam2 > 0.0, chi > -1.0)
+
+
+def oblique_shock_deflection_slope(M1, beta, gamma):
+    """d theta / d beta of the theta-beta-M relation at shock angle ``beta``."""
+    s, c = nx.sin(beta), nx.cos(beta)
+    N = 2.0 * c / s * (M1**2 * s**2 - 1.0)
+    D = M1**2 * (gamma + nx.cos(2.0 * beta)) + 2.0
+    dN = 2.0 * M1**2 * nx.cos(2.0 * beta) + 2.0 / s**2
+    dD = -2.0 * M1**2 * nx.sin(2.0 * beta)
+    return (dN * D - N * dD) / D**2 / (1.0 + (N / D) ** 2)
+
+
+def oblique_shock_angle(M1, theta, gamma, weak=True, refinements=2):
+    """Shock angle beta for deflection theta (theta below the detachment angle).
 
     The theta-beta-M relation is a cubic in tan beta; its trigonometric
     solution (e.g. Emanuel, *Analytical Fluid Dynamics*, 2nd ed., sec. 10.2)
-    gives the weak (``weak=True``) or strong root without iteration. Valid for
-    theta below the detachment angle.
+    gives the weak (``weak=True``) or strong root. For weak turns it loses
+    digits (arccos near 1): below theta = 1e-3 rad the weak guess is instead the
+    small-deflection expansion beta = mu + (gamma + 1) M^2 theta / (4 (M^2 - 1)),
+    and ``refinements`` Newton steps on theta(beta) restore full precision
+    (below theta = 0.1 rad; above, the closed form is accurate to ~1e-10).
     """
-    m2, t, a, b = _cubic_coefficients(M1, theta, gamma)
-    lam = nx.sqrt((m2 - 1.0) ** 2 - 3.0 * a * b * t**2)
-    chi = ((m2 - 1.0) ** 3 - 9.0 * a * (a + 0.25 * (gamma + 1.0) * m2**2) * t**2) / lam**3
+    m2, t, a, _ = _cubic_coefficients(M1, theta, gamma)
+    lam2, chi = _cubic_terms(M1, theta, gamma)
+    lam = nx.sqrt(lam2)
+    chi = nx.fmin(chi, 1.0)
     branch = 1.0 if weak else 0.0
     tan_beta = (m2 - 1.0 + 2.0 * lam * nx.cos((4.0 * math.pi * branch + nx.arccos(chi)) / 3.0)) / (
         3.0 * a * t)
-    return nx.arctan(tan_beta)
+    beta = nx.arctan(tan_beta)
+    if not weak:
+        return beta
+    small = nx.arcsin(1.0 / M1) + (gamma + 1.0) * m2 * theta / (4.0 * (m2 - 1.0))
+    refined = nx.newton(lambda x: oblique_shock_deflection(M1, x, gamma) - theta,
+                        lambda x: oblique_shock_deflection_slope(M1, x, gamma),
+                        nx.where(theta < 1e-3, small, beta), refinements)
+    return nx.where(theta < 0.1, refined, beta)  # no Newton near detachment (slope -> 0)
 
 
 def oblique_shock_mach(M1, beta, theta, gamma):

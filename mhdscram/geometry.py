@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from . import numerics as nx
+
 
 @dataclass(frozen=True)
 class Geometry:
@@ -61,3 +63,19 @@ class Geometry:
     def vehicle_length(self) -> float:
         """L_V = L_I + L_B + L_M + L_N [m], eq. 3.2."""
         return self.inlet_length + self.combustor_length + self.generator_length + self.nozzle_length
+
+    @property
+    def nozzle_closed_length(self) -> float:
+        """L_NC [m]."""
+        return self.nozzle_closed_fraction * self.nozzle_length
+
+    def nozzle_slope(self, combustor_angle=0.0, generator_angle=0.0):
+        """tan(theta_N) of the top surface over the nozzle, eq. 3.3 (angles in rad).
+
+        The top surface ends at the vehicle's tail height H_I + L_V tan(theta_T);
+        whatever the combustor and generator walls already climbed is left to it.
+        """
+        tail = self.inlet_height + self.vehicle_length * math.tan(self.top_angle)
+        climbed = (self.combustor_length * nx.tan(combustor_angle)
+                   + self.generator_length * nx.tan(generator_angle))
+        return (tail - climbed) / self.nozzle_length

@@ -66,6 +66,26 @@ fmax = _dispatch(np.maximum, ca.fmax, "fmax")
 fmin = _dispatch(np.minimum, ca.fmin, "fmin")
 
 
+logical_and = _dispatch(np.logical_and, ca.logic_and, "logical_and")
+
+
+def vmin(x):
+    """Smallest element of a vector (exact; numpy or CasADi)."""
+    return ca.mmin(x) if is_casadi(x) else np.min(x)
+
+
+def vmax(x):
+    """Largest element of a vector (exact; numpy or CasADi)."""
+    return ca.mmax(x) if is_casadi(x) else np.max(x)
+
+
+def concat(parts):
+    """Join row vectors (numpy 1-D arrays or CasADi rows) end to end."""
+    if is_casadi(*parts):
+        return ca.horzcat(*[ca.DM(p).T if isinstance(p, np.ndarray) else p for p in parts])
+    return np.concatenate([np.atleast_1d(np.asarray(p, dtype=float)).ravel() for p in parts])
+
+
 def cot(x):
     """Cotangent."""
     return 1.0 / tan(x)
@@ -172,12 +192,16 @@ class ImplicitSolver:
         Number of unknowns and of parameters.
     tolerance : float
         Absolute tolerance on the (scaled) residual.
+    symbol : ca.SX or ca.MX
+        Kind of symbols the residual is written in: SX (expanded, fast) for
+        closed-form residuals, MX for residuals that call other Functions
+        (marches, nested solvers).
     """
 
     def __init__(self, name: str, residual: Callable, nx: int, np_: int,
-                 tolerance: float = 1e-13, max_iter: int = 50):
-        x = ca.SX.sym("x", nx)
-        p = ca.SX.sym("p", np_)
+                 tolerance: float = 1e-13, max_iter: int = 50, symbol=ca.SX):
+        x = symbol.sym("x", nx)
+        p = symbol.sym("p", np_)
         g = ca.Function(f"{name}_residual", [x, p], [residual(x, p)])
         self.name = name
         self.nx = nx

@@ -168,6 +168,10 @@ def species_s_molar(species: str, T, switch: CpSwitch = CpSwitch()):
     return R_UNIVERSAL * switch.join(T, low, high)
 
 
+def _is_zero(value) -> bool:
+    return isinstance(value, (int, float)) and value == 0.0
+
+
 class Gas:
     """Interface shared by the gas models (all quantities per unit mass, SI).
 
@@ -285,6 +289,35 @@ class Mixture(Gas):
     def with_mole_fractions(self, mole_fractions) -> "Mixture":
         return replace(self, mole_fractions=tuple(mole_fractions))
 
+    @classmethod
+    def from_specific_moles(cls, moles, options: ThermoOptions = ThermoOptions()) -> "Mixture":
+        """Mixture from moles per unit mass nu_i [kmol/kg] (a composition that reacts
+        at constant mass is linear in the extent of reaction in these units)."""
+        total = sum(moles)
+        return cls(tuple(n / total for n in moles), options)
+
+    @property
+    def specific_moles(self) -> tuple:
+        """nu_i = x_i / Mw_mix [kmol/kg]: moles of each species per kg of mixture."""
+        mw = self.molar_mass
+        return tuple(x / mw for x in self.mole_fractions)
+
+    def dR_dmoles(self, dmoles):
+        """Change of R for a change ``dmoles`` of the specific moles [J/(kg K)]."""
+        return R_UNIVERSAL * sum(dmoles)
+
+    def dh_dmoles(self, T, dmoles):
+        """Change of h at fixed T for a change ``dmoles`` of the specific moles [J/kg].
+
+        Thesis convention (h = Cp T): T dCp, the composition part of eq. 4.3.8's
+        T dCp term. Thermally perfect: sum of h_i dnu_i.
+        """
+        per_species = (species_cp_molar if self.options.enthalpy == "thesis"
+                       else species_h_molar)
+        total = sum(d * per_species(s, T, self.options.switch)
+                    for d, s in zip(dmoles, SPECIES) if not _is_zero(d))
+        return T * total if self.options.enthalpy == "thesis" else total
+
     def key(self):
         """Hashable identity of a numeric mixture (for caching built solvers)."""
         return ("Mixture", tuple(float(x) for x in self.mole_fractions), self.options)
@@ -292,7 +325,7 @@ class Mixture(Gas):
     def _sum(self, per_species, T):
         total = 0.0
         for x, s in zip(self.mole_fractions, SPECIES):
-            if not (isinstance(x, (int, float)) and x == 0.0):
+            if not _is_zero(x):
                 total = total + x * per_species(s, T, self.options.switch)
         return total
 

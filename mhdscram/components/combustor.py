@@ -1,0 +1,115 @@
+"""Combustor (section 4.3): heat release by a burning-efficiency law, wall heat, friction,
+area expansion and the change of composition as hydrogen burns.
+
+* Burning efficiency eq. 4.3.14: eta_b(x) = 1 - exp(-alpha x / (u_B tau)), with
+  alpha = 13.3, tau = 1 ms and u_B the inlet-exit velocity (before injection,
+  thesis-reading.md); heat release dq = q_comb d eta_b (eqs. 4.3.11-4.3.12).
+* Composition eqs. 4.3.27-4.3.31: per unit of eta_b, n_f kmol of H2 and n_f/2 of
+  O2 become n_f of H2O (n_f: fuel moles per kg of mixture). In moles per kg the
+  composition is linear in eta_b, so R and h change by exact derivatives.
+* Wall heat eq. 4.3.24 (T_w = 1000 K, Cf = 0.007) and friction eq. 4.3.26.
+* Area: a straight upper wall at the combustor angle theta_B.
+* Force eq. 4.3.34 from the momentum balance between entry and exit.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .. import numerics as nx
+from .. import quasi1d as q1d
+from ..config import EngineConfig
+from ..state import FlowState
+from ..thermo import Mixture
+from ..walls import closed_duct_walls
+from .duct import DuctResult, duct_result, gas_from_moles, gas_kind, gas_moles
+
+
+@dataclass(frozen=True)
+class CombustorEffects:
+    """Which effects act (all, in the engine; one at a time in tables 4.4-4.6)."""
+
+    heat_release: bool = True
+    wall_heat: bool = True
+    friction: bool = True
+    area_change: bool = True
+    composition_change: bool = True
+
+
+def reaction_moles(fuel_moles):
+    """d nu / d eta_b [kmol/kg] for (N2, O2, H2, H2O): H2 + O2/2 -> H2O, eq. 4.3.27."""
+    return (0.0, -0.5 * fuel_moles, -fuel_moles, fuel_moles)
+
+
+def burn_efficiency(x, rate):
+    """eta_b(x) = 1 - exp(-rate x), rate = alpha / (u_B tau) [1/m], eq. 4.3.14."""
+    return 1.0 - nx.exp(-rate * x)
+
+
+def burn_rate(config: EngineConfig, burn_velocity):
+    """alpha / (u_B tau) [1/m]."""
+    return config.burn_rate_coefficient / (burn_velocity * config.chemical_time)
+
+
+def _composition(kind, nu0, dnu, eta):
+    """The gas after a fraction eta of the fuel has burned (eq. 4.3.28)."""
+    return gas_from_moles(kind, [n + eta * d for n, d in zip(nu0, dnu)])
+
+
+def _build(config: EngineConfig, effects: CombustorEffects, kind):
+    width = config.geometry.width
+    floor = config.sonic_floor if config.smooth else None
+    softness = config.wall_heat_softness if config.smooth else None
+
+    def rhs(y, p):
+        u, T, A, x = y[0], y[1], y[3], y[4]
+        nu0, fuel_moles, rate, q_comb, tan_theta = [p[i] for i in range(4)], p[4], p[5], p[6], p[7]
+        dnu = reaction_moles(fuel_moles)
+        deta = rate * nx.exp(-rate * x)
+        gas = _composition(kind, nu0, dnu, burn_efficiency(x, rate))
+        q_wall, drag = closed_duct_walls(
+            gas, u, T, A, width=width, friction_coefficient=config.combustor_friction_coefficient,
+            wall_temperature=config.combustor_wall_temperature,
+            recovery_factor=config.recovery_factor, softness=softness,
+            heat=effects.wall_heat, friction=effects.friction)
+        heat = q_wall + (q_comb * deta if effects.heat_release else 0.0)
+        area_rate = width * tan_theta if effects.area_change else 0.0
+        r_log, h_comp = 0.0, 0.0
+        if effects.composition_change and isinstance(gas, Mixture):
+            r_log = gas.dR_dmoles(dnu) * deta / gas.R
+            h_comp = gas.dh_dmoles(T, dnu) * deta
+        sources = q1d.Sources(heat, -drag, area_rate / A, r_log, h_comp)
+        return q1d.Rates(sources, gas, area_rate=area_rate, wall_heat=q_wall)
+
+    return q1d.build_march("combustor", rhs, 8, config.combustor_steps, floor)
+
+
+def combustor(inflow: FlowState, *, mass_flow, burn_velocity, fuel_moles=0.0, angle=0.0,
+              config: EngineConfig = EngineConfig(),
+              effects: CombustorEffects = CombustorEffects(),
+              heat_of_combustion=None) -> DuctResult:
+    """March the combustor from the mixed state ``inflow`` (its ``area`` set).
+
+    Parameters
+    ----------
+    mass_flow : mdot_T through the combustor [kg/s]
+    burn_velocity : u_B of eq. 4.3.14 [m/s]
+    fuel_moles : n_f, moles of fuel per kg of mixture [kmol/kg]
+    angle : combustor expansion angle theta_B [rad]
+    heat_of_combustion : q_comb [J/kg] (default: the fuel's, eq. 4.3.12)
+    """
+    kind = gas_kind(inflow.gas)
+    nu0 = gas_moles(inflow.gas)
+    q = config.fuel.heat_of_combustion if heat_of_combustion is None else heat_of_combustion
+    rate = burn_rate(config, burn_velocity)
+    march = nx.cached_solver("combustor", (config, effects, kind),
+                             lambda: _build(config, effects, kind))
+    p = [*nu0, fuel_moles, rate, q, nx.tan(angle)]
+    states = q1d.march(march, q1d.initial_state(inflow, inflow.area),
+                       config.geometry.combustor_length, config.combustor_steps, p)
+    dnu = reaction_moles(fuel_moles)
+
+    def gas_along(x):
+        return _composition(kind, nu0, dnu, burn_efficiency(x, rate))
+
+    return duct_result(states, inflow, gas_along, mass_flow)

@@ -1,0 +1,82 @@
+"""What a marched component returns: exit state, force, integrals and its profile."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+from ..quasi1d import STATE
+from ..state import FlowState
+from ..thermo import Mixture
+
+
+def gas_kind(gas):
+    """Static identity of a gas model for building a march: a mixture's composition
+    is a run-time parameter (its moles per kg), a perfect gas is fixed."""
+    return ("mixture", gas.options) if isinstance(gas, Mixture) else gas.key()
+
+
+def gas_moles(gas):
+    """Run-time composition parameters of a gas (zeros for a perfect gas)."""
+    return gas.specific_moles if isinstance(gas, Mixture) else (0.0,) * 4
+
+
+def gas_from_moles(kind, moles):
+    """Inverse of (:func:`gas_kind`, :func:`gas_moles`)."""
+    if isinstance(kind, tuple) and kind[0] == "mixture":
+        return Mixture.from_specific_moles(moles, kind[1])
+    return kind
+
+
+@dataclass(frozen=True, eq=False)
+class DuctResult:
+    """Outcome of a marched component.
+
+    Attributes
+    ----------
+    inflow, outflow : FlowState (with ``area``)
+    states : N_STATE x (steps + 1) matrix of marched states (rows: ``quasi1d.STATE``)
+    gas_along : callable giving the gas at position(s) x (composition may vary)
+    mass_flow : [kg/s]
+    force : axial force on the component [N] (momentum balance, eq. 4.3.34 form, or the
+        top-surface integral of the open nozzle)
+    """
+
+    inflow: FlowState
+    outflow: FlowState
+    states: object
+    gas_along: Callable
+    mass_flow: object
+    force: object
+
+    def row(self, name: str):
+        return self.states[STATE.index(name), :]
+
+    def integral(self, name: str):
+        """Final value of a running integral (``wall_heat``, ``em_heat``, ...) [J/kg or N]."""
+        return self.states[STATE.index(name), -1]
+
+    def profile_states(self) -> FlowState:
+        """A FlowState whose fields are rows: the state at every marched station."""
+        gas = self.gas_along(self.row("x"))
+        return FlowState(self.row("pressure"), self.row("temperature"), self.row("velocity"),
+                         gas, self.row("area"))
+
+
+def momentum_force(mass_flow, inflow: FlowState, outflow: FlowState):
+    """F = mdot (u_out - u_in) + P_out A_out - P_in A_in [N] (eqs. 4.3.34, 4.4.11, 4.6.1.2)."""
+    return (mass_flow * (outflow.velocity - inflow.velocity) + outflow.pressure * outflow.area
+            - inflow.pressure * inflow.area)
+
+
+def duct_result(states, inflow: FlowState, gas_along: Callable, mass_flow,
+                force: Callable[[FlowState], object] | None = None) -> DuctResult:
+    """Assemble a :class:`DuctResult` from marched ``states``."""
+    exit_column = states[:, -1]
+    outflow = FlowState(exit_column[STATE.index("pressure")],
+                        exit_column[STATE.index("temperature")],
+                        exit_column[STATE.index("velocity")],
+                        gas_along(exit_column[STATE.index("x")]),
+                        exit_column[STATE.index("area")])
+    f = momentum_force(mass_flow, inflow, outflow) if force is None else force(outflow)
+    return DuctResult(inflow, outflow, states, gas_along, mass_flow, f)

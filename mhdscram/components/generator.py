@@ -1,0 +1,87 @@
+"""MHD generator (section 4.4, appendix B): a Faraday channel of load factor eta = uB/E > 1.
+
+Per unit length, with sigma the conductivity and B the field (Hall effect neglected):
+
+    dq_EM/dx = sigma u B^2 (1/eta^2 - 1/eta) / rho     eq. 4.4.7  (j.E / (rho u), < 0)
+    dw_EM/dx = sigma u B^2 (1/eta - 1) / rho           eq. 4.4.9  (Lorentz force, < 0)
+
+dq_EM is the energy the field takes out of the gas: the electrical power that
+reaches the load is -mdot integral dq_EM. dw_EM is the work of the Lorentz force;
+|dw_EM| = eta |dq_EM|, the difference being the Joule heat, which stays in the gas
+(thesis-reading.md). Walls at 800 K with Cf = 0.001 (eqs. 4.4.6, 4.4.10), a
+straight upper wall at the generator angle theta_M, frozen composition.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .. import numerics as nx
+from .. import quasi1d as q1d
+from ..config import EngineConfig
+from ..state import FlowState
+from ..walls import closed_duct_walls
+from .duct import DuctResult, duct_result, gas_from_moles, gas_kind, gas_moles
+
+
+@dataclass(frozen=True)
+class GeneratorEffects:
+    """Which effects act (all, in the engine; one at a time in tables 4.7-4.10)."""
+
+    em_energy: bool = True
+    em_momentum: bool = True
+    wall_heat: bool = True
+    friction: bool = True
+    area_change: bool = True
+
+
+def em_rates(u, rho, conductivity, magnetic_field, load_factor):
+    """(dq_EM/dx [J/(kg m)], dw_EM/dx [m/s^2]) of eqs. 4.4.7 and 4.4.9."""
+    base = conductivity * u * magnetic_field**2 / rho
+    inverse = 1.0 / load_factor
+    return base * (inverse**2 - inverse), base * (inverse - 1.0)
+
+
+def _build(config: EngineConfig, effects: GeneratorEffects, kind):
+    width = config.geometry.width
+    floor = config.sonic_floor if config.smooth else None
+    softness = config.wall_heat_softness if config.smooth else None
+
+    def rhs(y, p):
+        u, T, P, A = y[0], y[1], y[2], y[3]
+        moles, sigma, field, load, tan_theta = [p[i] for i in range(4)], p[4], p[5], p[6], p[7]
+        gas = gas_from_moles(kind, moles)
+        dq_em, dw_em = em_rates(u, gas.density(P, T), sigma, field, load)
+        dq_em = dq_em if effects.em_energy else 0.0
+        dw_em = dw_em if effects.em_momentum else 0.0
+        q_wall, drag = closed_duct_walls(
+            gas, u, T, A, width=width, friction_coefficient=config.generator_friction_coefficient,
+            wall_temperature=config.generator_wall_temperature,
+            recovery_factor=config.recovery_factor, softness=softness,
+            heat=effects.wall_heat, friction=effects.friction)
+        area_rate = width * tan_theta if effects.area_change else 0.0
+        sources = q1d.Sources(heat=dq_em + q_wall, force=dw_em - drag, area_log=area_rate / A)
+        return q1d.Rates(sources, gas, area_rate=area_rate, wall_heat=q_wall, em_heat=dq_em,
+                         em_work=dw_em)
+
+    return q1d.build_march("generator", rhs, 8, config.generator_steps, floor)
+
+
+def generator(inflow: FlowState, *, mass_flow, magnetic_field, load_factor, conductivity,
+              angle=0.0, config: EngineConfig = EngineConfig(),
+              effects: GeneratorEffects = GeneratorEffects()) -> DuctResult:
+    """March the MHD generator from ``inflow`` (its ``area`` set).
+
+    Parameters
+    ----------
+    magnetic_field : B [T]; load_factor : eta = uB/E [-]; conductivity : sigma [S/m];
+    angle : generator expansion angle theta_M [rad]
+    """
+    kind = gas_kind(inflow.gas)
+    moles = gas_moles(inflow.gas)
+    march = nx.cached_solver("generator", (config, effects, kind),
+                             lambda: _build(config, effects, kind))
+    p = [*moles, conductivity, magnetic_field, load_factor, nx.tan(angle)]
+    states = q1d.march(march, q1d.initial_state(inflow, inflow.area),
+                       config.geometry.generator_length, config.generator_steps, p)
+    return duct_result(states, inflow, lambda x: inflow.gas, mass_flow)

@@ -1,0 +1,101 @@
+"""Every constant of the thesis model and the physics options, in one frozen dataclass."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields, replace
+from typing import Literal
+
+from .fuel import Fuel
+from .geometry import Geometry
+from .thermo import ThermoOptions
+
+
+@dataclass(frozen=True)
+class EngineConfig:
+    """Thesis constants (sections 3-4, appendix A) and physics options.
+
+    Defaults reproduce the thesis. Units are SI; ``*_deg`` in degrees.
+
+    Physics options
+    ---------------
+    enthalpy : {"thesis", "thermally_perfect"}
+        h = Cp(T) T as in the thesis, or h = integral of Cp dT.
+    formulation : {"exact", "smooth"}
+        ``exact`` keeps the thesis' switches (1000 K polynomial break, wall heat
+        clipped at zero, the cooling cascade's min/max) for validation;
+        ``smooth`` replaces each by a smooth form whose softness is stated
+        below in physical units, and floors the sonic denominator, for
+        optimisation.
+    cp_blend_width : float
+        Width of the smooth 1000 K blend [K].
+    wall_heat_softness : float
+        Softness of the smooth clip of wall heat at zero, in recovery-minus-wall
+        temperature [K].
+    cooling_softness : float
+        Softness of the smooth saturation of the coolant temperature [K].
+    sonic_floor : float
+        Smooth floor of Me^2 - 1 in the marching equations (smooth only).
+    """
+
+    geometry: Geometry = field(default_factory=Geometry)
+    fuel: Fuel = field(default_factory=Fuel)
+    enthalpy: Literal["thesis", "thermally_perfect"] = "thesis"
+    formulation: Literal["exact", "smooth"] = "exact"
+    cp_blend_width: float = 50.0
+    wall_heat_softness: float = 10.0
+    cooling_softness: float = 5.0
+    sonic_floor: float = 0.005
+
+    # combustor (section 4.3)
+    combustor_friction_coefficient: float = 0.007
+    combustor_wall_temperature: float = 1000.0
+    burn_rate_coefficient: float = 13.3
+    chemical_time: float = 1.0e-3
+    # MHD generator (section 4.4)
+    generator_friction_coefficient: float = 0.001
+    generator_wall_temperature: float = 800.0
+    # walls of both: recovery factor tau_R of eq. 4.3.24
+    recovery_factor: float = 0.9
+    # nozzle (section 4.6)
+    nozzle_friction_coefficient: float = 0.001
+
+    # choke rules of the thesis (sections 4.3, 4.4)
+    combustor_min_mach: float = 1.1
+    generator_min_mach: float = 1.02
+    choke_step_deg: float = 0.2
+    max_angle_deg: float = 45.0
+
+    # marching steps (RK4)
+    combustor_steps: int = 200
+    generator_steps: int = 200
+    nozzle_closed_steps: int = 50
+    nozzle_open_steps: int = 150
+
+    def __post_init__(self):
+        if self.enthalpy not in ("thesis", "thermally_perfect"):
+            raise ValueError(
+                f"enthalpy must be 'thesis' or 'thermally_perfect', not {self.enthalpy!r}")
+        if self.formulation not in ("exact", "smooth"):
+            raise ValueError(f"formulation must be 'exact' or 'smooth', not {self.formulation!r}")
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if f.name.endswith("_steps") and not (isinstance(value, int) and value >= 4):
+                raise ValueError(f"{f.name} must be an integer >= 4, got {value!r}")
+        for name in ("cp_blend_width", "wall_heat_softness", "cooling_softness", "sonic_floor",
+                     "chemical_time", "burn_rate_coefficient", "choke_step_deg"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"{name} must be positive, got {getattr(self, name)}")
+
+    @property
+    def smooth(self) -> bool:
+        return self.formulation == "smooth"
+
+    @property
+    def thermo(self) -> ThermoOptions:
+        """Gas-model options implied by this configuration."""
+        return ThermoOptions(self.enthalpy, self.formulation, self.cp_blend_width)
+
+    def with_steps(self, factor: float) -> "EngineConfig":
+        """The same configuration with every step count scaled by ``factor``."""
+        return replace(self, **{f.name: max(4, int(round(getattr(self, f.name) * factor)))
+                                for f in fields(self) if f.name.endswith("_steps")})

@@ -1,0 +1,148 @@
+"""Quasi-one-dimensional duct flow: the differential equations and their march.
+
+Mass, momentum, energy and state (eqs. 4.3.6-4.3.10, 4.4.1-4.4.5,
+4.6.1-4.6.5) with sources per unit length::
+
+    q' = dq/dx        heat added per unit mass (combustion, wall, dq_EM) [J/(kg m)]
+    f' = F/dx         axial force per unit mass (dw_EM - df_c)            [m/s^2]
+    A'/A, R'/R        area and gas-constant change                        [1/m]
+    hc'               composition part of dh at fixed T                   [J/(kg m)]
+
+solve exactly for the derivatives of the state (u, T, P). With
+h = h(T, composition) and Cpe = dh/dT (Cp + T dCp/dT for the thesis' h = Cp T)
+the system closes to
+
+    du/u = [A'/A - R'/R - (q' - hc')/(Cpe T) + f'/(R T)] / (Me^2 - 1)
+    Cpe dT = q' - hc' - u du
+    dP = rho (f' - u du)
+
+where Me is the Mach number built with gamma_e = Cpe / (Cpe - R). In the
+small-step limit this is the thesis' iterated eq. 4.3.32 (its dCp fixed point
+solves the same equations one step at a time), with no inner iteration.
+
+The march is a fixed-step classical Runge-Kutta scheme: one step built once
+as an SX ``casadi.Function`` and unrolled with ``mapaccum``, so a whole
+component is a single differentiable call; no Python loop runs over the
+steps. The state vector carries the flow (u, T, P), the area A, the position
+x and the running integrals a component needs (wall heat, MHD energy and
+work, top-surface force).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import casadi as ca
+import numpy as np
+
+from . import numerics as nx
+
+STATE = ("velocity", "temperature", "pressure", "area", "x",
+         "wall_heat", "em_heat", "em_work", "top_force")
+"""Components of the marched state vector, in order."""
+N_STATE = len(STATE)
+
+
+@dataclass(frozen=True, eq=False)
+class Sources:
+    """Source terms per unit length at one point (see module docstring)."""
+
+    heat: object = 0.0
+    force: object = 0.0
+    area_log: object = 0.0
+    gas_constant_log: object = 0.0
+    enthalpy_composition: object = 0.0
+
+
+def sonic_denominator(mach_e_squared, floor):
+    """Me^2 - 1, floored smoothly at ``floor`` when ``floor`` is given.
+
+    ``0.5 (a + d + sqrt((a - d)^2 + (0.4 d)^2))`` with a = Me^2 - 1 and
+    d = ``floor``: the optimiser then never divides by zero near choking
+    (numerics-findings.md); the exact march uses ``floor=None``.
+    """
+    a = mach_e_squared - 1.0
+    if floor is None:
+        return a
+    return nx.smooth_max(a, floor, 0.4 * floor)
+
+
+def flow_derivatives(gas, u, T, P, s: Sources, sonic_floor=None):
+    """(du/dx, dT/dx, dP/dx) of quasi-1D flow with sources ``s``."""
+    R = gas.R
+    cpe = gas.dh_dT(T)
+    gamma_e = cpe / (cpe - R)
+    me2 = u**2 / (gamma_e * R * T)
+    net_heat = s.heat - s.enthalpy_composition
+    du = u * (s.area_log - s.gas_constant_log - net_heat / (cpe * T) + s.force / (R * T)) / (
+        sonic_denominator(me2, sonic_floor))
+    dT = (net_heat - u * du) / cpe
+    dP = P / (R * T) * (s.force - u * du)
+    return du, dT, dP
+
+
+@dataclass(frozen=True, eq=False)
+class Rates:
+    """What a component's right-hand side returns at one point."""
+
+    sources: Sources
+    gas: object
+    area_rate: object = 0.0
+    wall_heat: object = 0.0
+    em_heat: object = 0.0
+    em_work: object = 0.0
+    top_force: object = 0.0
+
+
+def state_rates(y, p, rhs: Callable, sonic_floor=None):
+    """dy/dx of the full state vector for a component right-hand side ``rhs(y, p)``."""
+    r: Rates = rhs(y, p)
+    du, dT, dP = flow_derivatives(r.gas, y[0], y[1], y[2], r.sources, sonic_floor)
+    return nx.stack([du, dT, dP, r.area_rate, 1.0, r.wall_heat, r.em_heat, r.em_work,
+                     r.top_force])
+
+
+def _rk4_step(name, rhs, n_param, sonic_floor):
+    y = ca.SX.sym("y", N_STATE)
+    p = ca.SX.sym("p", n_param)
+    h = ca.SX.sym("h")
+
+    def f(yy):
+        return state_rates(yy, p, rhs, sonic_floor)
+
+    k1 = f(y)
+    k2 = f(y + 0.5 * h * k1)
+    k3 = f(y + 0.5 * h * k2)
+    k4 = f(y + h * k3)
+    y_next = y + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return ca.Function(f"{name}_rk4", [y, h, p], [y_next])
+
+
+def build_march(name: str, rhs: Callable, n_param: int, steps: int,
+                sonic_floor=None) -> ca.Function:
+    """``march(y0, h, p) -> Y``: ``steps`` RK4 steps of size h; Y holds every state.
+
+    Y is N_STATE x (steps + 1), its first column y0.
+    """
+    step = _rk4_step(name, rhs, n_param, sonic_floor)
+    accumulate = step.mapaccum(f"{name}_steps", steps, [0], [0])
+    y0 = ca.MX.sym("y0", N_STATE)
+    h = ca.MX.sym("h")
+    p = ca.MX.sym("p", n_param)
+    ys = accumulate(y0, ca.repmat(h, 1, steps), ca.repmat(p, 1, steps))
+    return ca.Function(f"{name}_march", [y0, h, p], [ca.horzcat(y0, ys)])
+
+
+def march(function: ca.Function, y0, length, steps: int, p):
+    """Call a built march on floats or MX; returns the N_STATE x (steps+1) states."""
+    h = length / steps
+    args = [nx.stack(list(y0)), h, nx.stack(list(p))]
+    if nx.is_symbolic(*args):
+        return function(*args)
+    return np.array(function(*[np.asarray(a, dtype=float) for a in args]))
+
+
+def initial_state(state, area, x=0.0):
+    """State vector at the entry of a component: flow, area, x and zero integrals."""
+    return [state.velocity, state.temperature, state.pressure, area, x, 0.0, 0.0, 0.0, 0.0]
