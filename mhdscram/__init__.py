@@ -6,15 +6,19 @@ floats and CasADi symbols, validated against the thesis' tables.
 
 __version__ = "0.1.0"
 
+from .analysis import MACH_RANGE, EngineResult, evaluate
 from .atmosphere import FlightCondition, flight_condition
 from .components.inlet import InletResult, inlet, oblique_shock
-from .errors import MhdscramError, ModelLimitError
+from .config import EngineConfig
+from .engine import engine_function
+from .errors import InputError, MhdscramError, ModelLimitError
 from .geometry import Geometry
 from .state import FlowState
 from .thermo import Mixture, PerfectGas, ThermoOptions, air
 
 __all__ = [
-    "FlightCondition", "FlowState", "Geometry", "InletResult", "MhdscramError",
-    "Mixture", "ModelLimitError", "PerfectGas", "ThermoOptions", "air",
-    "flight_condition", "inlet", "oblique_shock",
+    "EngineConfig", "EngineResult", "FlightCondition", "FlowState", "Geometry", "InletResult",
+    "InputError", "MACH_RANGE", "MhdscramError", "Mixture", "ModelLimitError", "PerfectGas",
+    "ThermoOptions", "air", "engine_function", "evaluate", "flight_condition", "inlet",
+    "oblique_shock",
 ]

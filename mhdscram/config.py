@@ -35,6 +35,9 @@ class EngineConfig:
         Softness of the smooth saturation of the coolant temperature [K].
     sonic_floor : float
         Smooth floor of Me^2 - 1 in the marching equations (smooth only).
+    jit : bool
+        Compile each marching step to C (CasADi JIT) when a C compiler is on
+        PATH; results are the same, evaluations about ten times faster.
     """
 
     geometry: Geometry = field(default_factory=Geometry)
@@ -45,6 +48,7 @@ class EngineConfig:
     wall_heat_softness: float = 10.0
     cooling_softness: float = 5.0
     sonic_floor: float = 0.005
+    jit: bool = True
 
     # combustor (section 4.3)
     combustor_friction_coefficient: float = 0.007
@@ -68,8 +72,8 @@ class EngineConfig:
     # marching steps (RK4)
     combustor_steps: int = 200
     generator_steps: int = 200
-    nozzle_closed_steps: int = 50
-    nozzle_open_steps: int = 150
+    nozzle_closed_steps: int = 20
+    nozzle_open_steps: int = 60
 
     def __post_init__(self):
         if self.enthalpy not in ("thesis", "thermally_perfect"):

@@ -139,9 +139,7 @@ def outputs(path: Flowpath, config: EngineConfig) -> dict:
            "air_flow": mixed.air_flow, "mass_flow": mdot,
            "fuel_injection_temperature": path.cooling.injection_temperature,
            "combustor_wall_heat": -mdot * path.combustor.integral("wall_heat"),
-           "generator_wall_heat": -mdot * path.generator.integral("wall_heat"),
-           "combustor_angle_deg": path.design["combustor_angle_deg"],
-           "generator_angle_deg": path.design["generator_angle_deg"]}
+           "generator_wall_heat": -mdot * path.generator.integral("wall_heat")}
     out.update(specific_impulses(
         thrust=thrust, fuel_flow=mixed.fuel_flow, fuel_flow_balanced=path.cooling.coolant_flow,
         lorentz_power=lorentz, electric_power=electric, flight_velocity=flight.velocity))

@@ -18,3 +18,16 @@ class ModelLimitError(MhdscramError, ValueError):
         self.position = position
         self.reason = reason
         super().__init__(f"{component} ({position}): {reason}")
+
+
+class InputError(MhdscramError, ValueError):
+    """A user input is of the wrong type or outside its physical range.
+
+    ``field`` names the input (for example ``load_factor`` or
+    ``design_variables.magnetic_field.lower``); ``reason`` says what is wrong.
+    """
+
+    def __init__(self, field: str, reason: str):
+        self.field = field
+        self.reason = reason
+        super().__init__(f"{field}: {reason}")

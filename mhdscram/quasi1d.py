@@ -30,6 +30,7 @@ work, top-surface force).
 
 from __future__ import annotations
 
+import shutil
 from dataclasses import dataclass
 from typing import Callable
 
@@ -103,7 +104,19 @@ def state_rates(y, p, rhs: Callable, sonic_floor=None):
                      r.top_force])
 
 
-def _rk4_step(name, rhs, n_param, sonic_floor):
+def compiler_available() -> bool:
+    """True when a C compiler is on PATH for CasADi's just-in-time compilation."""
+    return shutil.which("gcc") is not None or shutil.which("cc") is not None
+
+
+def _jit_options(compile_step: bool) -> dict:
+    if not (compile_step and compiler_available()):
+        return {}
+    return {"jit": True, "compiler": "shell", "jit_cleanup": True,
+            "jit_options": {"flags": ["-O1"], "verbose": False}}
+
+
+def _rk4_step(name, rhs, n_param, sonic_floor, compile_step=False):
     y = ca.SX.sym("y", N_STATE)
     p = ca.SX.sym("p", n_param)
     h = ca.SX.sym("h")
@@ -116,16 +129,18 @@ def _rk4_step(name, rhs, n_param, sonic_floor):
     k3 = f(y + 0.5 * h * k2)
     k4 = f(y + h * k3)
     y_next = y + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return ca.Function(f"{name}_rk4", [y, h, p], [y_next])
+    return ca.Function(f"{name}_rk4", [y, h, p], [y_next], _jit_options(compile_step))
 
 
 def build_march(name: str, rhs: Callable, n_param: int, steps: int,
-                sonic_floor=None) -> ca.Function:
+                sonic_floor=None, compile_step=False) -> ca.Function:
     """``march(y0, h, p) -> Y``: ``steps`` RK4 steps of size h; Y holds every state.
 
-    Y is N_STATE x (steps + 1), its first column y0.
+    Y is N_STATE x (steps + 1), its first column y0. ``compile_step`` compiles
+    the step (an SX function) to C through CasADi's JIT when a compiler is
+    available: same operations, about ten times faster (benchmarks/).
     """
-    step = _rk4_step(name, rhs, n_param, sonic_floor)
+    step = _rk4_step(name, rhs, n_param, sonic_floor, compile_step)
     accumulate = step.mapaccum(f"{name}_steps", steps, [0], [0])
     y0 = ca.MX.sym("y0", N_STATE)
     h = ca.MX.sym("h")

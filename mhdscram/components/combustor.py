@@ -81,7 +81,7 @@ def _build(config: EngineConfig, effects: CombustorEffects, kind):
         sources = q1d.Sources(heat, -drag, area_rate / A, r_log, h_comp)
         return q1d.Rates(sources, gas, area_rate=area_rate, wall_heat=q_wall)
 
-    return q1d.build_march("combustor", rhs, 8, config.combustor_steps, floor)
+    return q1d.build_march("combustor", rhs, 8, config.combustor_steps, floor, config.jit)
 
 
 def combustor(inflow: FlowState, *, mass_flow, burn_velocity, fuel_moles=0.0, angle=0.0,

@@ -64,7 +64,7 @@ def _build(config: EngineConfig, effects: GeneratorEffects, kind):
         return q1d.Rates(sources, gas, area_rate=area_rate, wall_heat=q_wall, em_heat=dq_em,
                          em_work=dw_em)
 
-    return q1d.build_march("generator", rhs, 8, config.generator_steps, floor)
+    return q1d.build_march("generator", rhs, 8, config.generator_steps, floor, config.jit)
 
 
 def generator(inflow: FlowState, *, mass_flow, magnetic_field, load_factor, conductivity,

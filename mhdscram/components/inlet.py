@@ -113,13 +113,16 @@ def inlet(flight: FlightCondition, geometry: Geometry = Geometry()) -> InletResu
     s1, beta1 = oblique_shock(s0, theta)
     s2, beta2 = oblique_shock(s1, theta)
     hc = cowl_height(beta1, beta2, geometry)
+    if nx.fails(hc > 0.0):
+        raise ModelLimitError("inlet", "cowl", "the shocks give no positive cowl height (eq. 4.2.10)")
     capture = (geometry.inlet_height + hc) * geometry.width  # eq. 4.2.11
     exit_area = hc * geometry.width
     mdot = flight.density * flight.velocity * capture  # eq. 4.2.12
     force = mdot * (s2.velocity - flight.velocity) + s2.pressure * exit_area \
         - flight.pressure * capture  # eq. 4.2.13
     return InletResult(
-        freestream=s0.with_area(capture), shock1=s1, exit=s2.with_area(exit_area),
+        freestream=s0.with_area(capture), exit=s2.with_area(exit_area),
+        shock1=s1.with_area(mdot / s1.mass_flux),  # streamtube area normal to the flow
         beta1=beta1, beta2=beta2, cowl_height=hc, capture_area=capture,
         mass_flow=mdot, force=force,
     )

@@ -99,7 +99,8 @@ def _build_closed(config: EngineConfig, effects: NozzleEffects, kind):
         return q1d.Rates(q1d.Sources(force=-drag, area_log=area_rate / A), gas,
                          area_rate=area_rate)
 
-    return q1d.build_march("nozzle_closed", rhs, 5, config.nozzle_closed_steps, floor)
+    return q1d.build_march("nozzle_closed", rhs, 5, config.nozzle_closed_steps, floor,
+                           config.jit)
 
 
 def _build_open(config: EngineConfig, effects: NozzleEffects, kind):
@@ -117,7 +118,8 @@ def _build_open(config: EngineConfig, effects: NozzleEffects, kind):
         return q1d.Rates(q1d.Sources(force=-drag, area_log=area_rate / A), gas,
                          area_rate=area_rate, top_force=P * width * slope)
 
-    return q1d.build_march("nozzle_open", rhs, 8, config.nozzle_open_steps, floor)
+    return q1d.build_march("nozzle_open", rhs, 8, config.nozzle_open_steps, floor,
+                           config.jit)
 
 
 @dataclass(frozen=True, eq=False)

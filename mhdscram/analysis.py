@@ -1,0 +1,290 @@
+"""Analysis: ``evaluate`` one engine design and get an :class:`EngineResult` of plain numbers.
+
+``evaluate`` calls the engine's ``casadi.Function`` (built once per Mach
+number and configuration), applies the thesis' choke rules if asked
+(``choke_rule=True``: the combustor opens in 0.2 deg steps until M >= 1.1
+everywhere in it, the generator in 0.2 deg steps until M >= 1.02), and checks
+the model's limits: a case that chokes beyond repair, or leaves the
+polynomials' 200-6000 K range, raises :class:`~mhdscram.errors.ModelLimitError`
+naming the component, the position and the reason. No NaN or negative
+temperature is ever returned.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import math
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+from . import engine as eng
+from .config import EngineConfig
+from .errors import InputError, ModelLimitError
+from .thermo import T_RANGE
+
+MACH_RANGE = (5.0, 20.0)
+"""Flight Mach numbers the model accepts (the thesis studies 8-16)."""
+
+
+@dataclass(frozen=True)
+class EngineResult:
+    """One evaluated design. SI units; specific impulses in s; angles in degrees.
+
+    Thesis figures of merit (section 5): ``isp``, ``isp_balanced`` (eqs. 5.2-5.3),
+    ``mhd_isp``, ``mhd_isp_balanced`` (5.5-5.6, with the eq. 5.4 power),
+    ``total_isp``, ``total_isp_balanced`` (5.7-5.8), ``percent_mhd`` (5.9).
+    With the power truly delivered to the load: ``mhd_isp_delivered``,
+    ``total_isp_delivered``, ``percent_mhd_delivered`` (and ``*_balanced``).
+    Powers [W]: ``lorentz_power`` (eq. 5.4 as the thesis defines it: the
+    Lorentz-force work, Joule heat included) and ``electric_power``
+    (-mdot sum dq_EM, delivered to the load). Flows [kg/s]: ``fuel_flow``
+    (stoichiometric), ``fuel_flow_balanced`` (with the extra coolant),
+    ``air_flow``, ``mass_flow``. ``min_mach_*`` and ``max_temperature*`` [K]
+    are taken over every marched station (static temperature).
+    """
+
+    mach: float
+    magnetic_field: float
+    load_factor: float
+    conductivity: float
+    generator_angle_deg: float
+    combustor_angle_deg: float
+    mhd: bool
+    isp: float
+    isp_balanced: float
+    mhd_isp: float
+    mhd_isp_balanced: float
+    total_isp: float
+    total_isp_balanced: float
+    percent_mhd: float
+    mhd_isp_delivered: float
+    mhd_isp_delivered_balanced: float
+    total_isp_delivered: float
+    total_isp_delivered_balanced: float
+    percent_mhd_delivered: float
+    thrust: float
+    lorentz_power: float
+    electric_power: float
+    fuel_flow: float
+    fuel_flow_balanced: float
+    air_flow: float
+    mass_flow: float
+    fuel_injection_temperature: float
+    combustor_wall_heat: float
+    generator_wall_heat: float
+    min_mach_combustor: float
+    min_mach_generator: float
+    max_temperature: float
+    max_temperature_combustor: float
+    max_temperature_generator: float
+    ideal_isp: float
+    ideal_isp_fit: float
+    stations: dict = field(repr=False)
+    forces: dict = field(repr=False)
+    profiles: dict = field(repr=False)
+    options: dict = field(repr=False)
+
+    def to_dict(self) -> dict:
+        """Plain JSON-ready data (floats, lists, dicts)."""
+        data = asdict(self)
+        data["profiles"] = {k: [float(v) for v in arr] for k, arr in self.profiles.items()}
+        return data
+
+
+SCALARS = tuple(f for f in EngineResult.__dataclass_fields__
+                if f not in ("mach", "magnetic_field", "load_factor", "conductivity",
+                             "generator_angle_deg", "combustor_angle_deg", "mhd", "stations",
+                             "forces", "profiles", "options"))
+
+
+def _check_inputs(mach, design: dict, config: EngineConfig):
+    checks = [
+        ("mach", MACH_RANGE[0] <= mach <= MACH_RANGE[1],
+         f"flight Mach number must be in [{MACH_RANGE[0]:g}, {MACH_RANGE[1]:g}]"),
+        ("magnetic_field", design["magnetic_field"] >= 0.0, "must be >= 0 T"),
+        ("load_factor", design["load_factor"] >= 1.0,
+         "must be >= 1 (eta = uB/E; a generator has E < uB)"),
+        ("conductivity", design["conductivity"] >= 0.0, "must be >= 0 S/m"),
+    ]
+    for name in ("generator_angle_deg", "combustor_angle_deg"):
+        checks.append((name, 0.0 <= design[name] < config.max_angle_deg,
+                       f"must be in [0, {config.max_angle_deg:g}) deg"))
+    for name, ok, reason in checks:
+        value = mach if name == "mach" else design[name]
+        if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
+            raise InputError(name, f"must be a finite number, got {value!r}")
+        if not ok:
+            raise InputError(name, f"{reason}, got {value:g}")
+
+
+def _call(function, design: dict) -> dict | None:
+    """Numeric call of the engine function; None if a solver inside failed.
+
+    CasADi reports a failed inner solve on its output streams; the failure is
+    diagnosed and reported here instead, so those reports are captured.
+    """
+    try:
+        with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+            raw = function.call({k: float(design[k]) for k in eng.DESIGN})
+    except RuntimeError:
+        return None
+    out = {k: np.array(v).ravel() for k, v in raw.items()}
+    if not all(np.all(np.isfinite(v)) for v in out.values()):
+        return None
+    return {k: (float(v[0]) if v.size == 1 else v) for k, v in out.items()}
+
+
+def _first_bad(x, mach, temperature, limit):
+    """Index of the first station with M < limit or a non-finite/non-positive state."""
+    bad = ~np.isfinite(mach) | ~np.isfinite(temperature) | (temperature <= 0.0) | (mach < limit)
+    return int(np.argmax(bad)) if bad.any() else None
+
+
+def _diagnose(mach, design, config, limits) -> tuple[str, float, str]:
+    """Locate where a failed evaluation breaks: (component, x [m], reason).
+
+    Follows the thermal balance by plain fixed-point iteration on the fuel
+    temperature and returns the first station below the component's Mach
+    limit (1 for a plain evaluation, the choke-rule limits otherwise).
+    """
+    flight, intake = eng.inlet_for(mach, config)
+    t_inject = eng.INJECTION_GUESS
+    for _ in range(20):
+        _, burner, gen, cooling = eng.hot_section(flight, intake, design, t_inject, config)
+        for name, duct in (("combustor", burner), ("generator", gen)):
+            states = duct.profile_states()
+            x = duct.row("x")
+            with np.errstate(all="ignore"):
+                i = _first_bad(x, states.mach, states.temperature, limits[name])
+            if i is not None:
+                return name, float(x[i]), f"the flow chokes (M < {limits[name]:g})"
+        t_inject = float(cooling.injection_temperature)
+    return "thermal balance", 0.0, "the fuel-temperature fixed point did not converge"
+
+
+def _profile_checks(out: dict, config: EngineConfig):
+    x = out["profile.x"]
+    geo = config.geometry
+    ends = np.cumsum([geo.inlet_length, geo.combustor_length, geo.generator_length,
+                      geo.nozzle_length])
+    names = ("inlet", "combustor", "generator", "nozzle")
+
+    def where(i):
+        k = int(np.searchsorted(ends, x[i] - 1e-12))
+        start = 0.0 if k == 0 else ends[k - 1]
+        return names[min(k, 3)], f"x = {x[i] - start:.4f} m from its entry"
+
+    T, M = out["profile.temperature"], out["profile.mach"]
+    bad = ~np.isfinite(T) | ~np.isfinite(M) | (M <= 1.0)
+    if bad.any():
+        component, position = where(int(np.argmax(bad)))
+        raise ModelLimitError(component, position, "the flow chokes (reaches Mach 1)")
+    outside = (T < T_RANGE[0]) | (T > T_RANGE[1])
+    if outside.any():
+        i = int(np.argmax(outside))
+        component, position = where(i)
+        raise ModelLimitError(component, position,
+                              f"static temperature {T[i]:.0f} K leaves the Cp polynomials' "
+                              f"{T_RANGE[0]:.0f}-{T_RANGE[1]:.0f} K range")
+
+
+def _section(out: dict, config: EngineConfig, component: str):
+    """(x from the component's entry [m], Mach) of one marched component's stations."""
+    geo = config.geometry
+    start = geo.inlet_length + (geo.combustor_length if component == "generator" else 0.0)
+    length = geo.combustor_length if component == "combustor" else geo.generator_length
+    x = out["profile.x"] - start
+    inside = (x >= -1e-12) & (x <= length + 1e-12)
+    return x[inside], out["profile.mach"][inside]
+
+
+def _choke_point(out, config, component, limit):
+    """Position [m] of the first station below ``limit`` in ``component``, or None."""
+    x, mach = _section(out, config, component)
+    below = ~(mach >= limit)
+    return float(x[np.argmax(below)]) if below.any() else None
+
+
+ANGLE = {"combustor": "combustor_angle_deg", "generator": "generator_angle_deg"}
+
+
+def _solve_with_choke_rule(mach, design, config, function):
+    """Apply the thesis' choke rules: open the combustor, then the generator, 0.2 deg at a time.
+
+    Stops with ModelLimitError when the angle reaches ``config.max_angle_deg`` or when
+    opening moves the choke point upstream ("expansion is not helping", appendix A).
+    """
+    limits = {"combustor": config.combustor_min_mach, "generator": config.generator_min_mach}
+    last = {}
+    while True:
+        out = _call(function, design)
+        if out is None:
+            component, x, reason = _diagnose(mach, design, config, limits)
+            if component not in ANGLE:
+                raise ModelLimitError(component, f"x = {x:.4f} m", reason)
+        else:
+            for component in ("combustor", "generator"):
+                x = _choke_point(out, config, component, limits[component])
+                if x is not None:
+                    reason = f"the flow chokes (M < {limits[component]:g})"
+                    break
+            else:
+                return out, design
+        if component in last and x < last[component] - 1e-9:
+            raise ModelLimitError(component, f"x = {x:.4f} m",
+                                  f"{reason}; opening it to {design[ANGLE[component]]:g} deg moves "
+                                  "the choke point upstream, so it cannot be unchoked")
+        last[component] = x
+        angle = design[ANGLE[component]] + config.choke_step_deg
+        if angle >= config.max_angle_deg:
+            raise ModelLimitError(component, f"x = {x:.4f} m",
+                                  f"{reason}; not unchoked below {config.max_angle_deg:g} deg")
+        design = {**design, ANGLE[component]: round(angle, 10)}
+
+
+def evaluate(mach, *, magnetic_field=0.5, load_factor=1.6, conductivity=100.0,
+             generator_angle_deg=0.0, combustor_angle_deg=0.0, mhd=True, choke_rule=True,
+             config: EngineConfig | None = None) -> EngineResult:
+    """Evaluate the engine at flight Mach ``mach`` for one generator design.
+
+    Parameters
+    ----------
+    mach : flight Mach number M0 (constant-q trajectory, q0 = 1 atm)
+    magnetic_field : B [T]; load_factor : eta = uB/E [-]; conductivity : sigma [S/m]
+    generator_angle_deg, combustor_angle_deg : expansion angles [deg]
+    mhd : False switches the generator's field off (B = 0)
+    choke_rule : apply the thesis' 0.2 deg choke rules; False marches the geometry as
+        given (a case that then reaches Mach 1 raises ModelLimitError)
+    config : EngineConfig (default: the thesis' constants and options)
+    """
+    config = EngineConfig() if config is None else config
+    design = {"magnetic_field": magnetic_field if mhd else 0.0, "load_factor": load_factor,
+              "conductivity": conductivity, "generator_angle_deg": generator_angle_deg,
+              "combustor_angle_deg": combustor_angle_deg}
+    _check_inputs(mach, design, config)
+    function = eng.engine_function(float(mach), config)
+    if choke_rule:
+        out, design = _solve_with_choke_rule(float(mach), design, config, function)
+    else:
+        out = _call(function, design)
+        if out is None:
+            component, x, reason = _diagnose(float(mach), design, config,
+                                             {"combustor": 1.0, "generator": 1.0})
+            raise ModelLimitError(component, f"x = {x:.4f} m", reason)
+    _profile_checks(out, config)
+    return _result(float(mach), design, mhd, out, config)
+
+
+def _result(mach, design, mhd, out, config: EngineConfig) -> EngineResult:
+    stations = {s: {f: out[f"{s}.{f}"] for f in eng.STATION_FIELDS} for s in eng.STATIONS}
+    forces = {name: out[f"force_{name}"] for name in eng.FORCES}
+    profiles = {name: np.asarray(out[f"profile.{name}"]) for name in eng.PROFILE_FIELDS}
+    options = {"enthalpy": config.enthalpy, "formulation": config.formulation,
+               "steps": {"combustor": config.combustor_steps,
+                         "generator": config.generator_steps,
+                         "nozzle_closed": config.nozzle_closed_steps,
+                         "nozzle_open": config.nozzle_open_steps}}
+    return EngineResult(mach=mach, mhd=mhd, **design, **{k: out[k] for k in SCALARS},
+                        stations=stations, forces=forces, profiles=profiles, options=options)
