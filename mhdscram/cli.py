@@ -13,10 +13,12 @@ import math
 import sys
 
 from . import __version__
+from .analysis import evaluate
 from .atmosphere import flight_condition
 from .components.inlet import inlet
+from .config import EngineConfig
 from .errors import MhdscramError
-from .report import STATION_COLUMNS, table
+from .report import STATION_COLUMNS, engine_summary, table, validation_report
 from .state import FlowState
 from .thermo import PerfectGas, ThermoOptions, air
 
@@ -60,6 +62,36 @@ def cmd_inlet(args) -> int:
     return 0
 
 
+def cmd_evaluate(args) -> int:
+    """Evaluate the whole engine for one generator design (thesis model)."""
+    config = EngineConfig(enthalpy=args.enthalpy.replace("-", "_"))
+    result = evaluate(args.mach, magnetic_field=args.magnetic_field,
+                      load_factor=args.load_factor, conductivity=args.conductivity,
+                      generator_angle_deg=args.generator_angle_deg, mhd=not args.no_mhd,
+                      choke_rule=not args.no_choke_rule, config=config)
+    if args.json:
+        print(json.dumps(result.to_dict(), indent=2))
+    else:
+        print(engine_summary(result))
+    return 0
+
+
+def cmd_validate(args) -> int:
+    """Recompute the thesis' validation tables 4.3-4.13 and the section 5 results."""
+    from .validation import TABLES
+
+    names = [args.table] if args.table else list(TABLES)
+    unknown = [n for n in names if n not in TABLES]
+    if unknown:
+        raise MhdscramError(f"unknown table {unknown[0]!r}; choose from {', '.join(TABLES)}")
+    tables = [TABLES[n]() for n in names]
+    print(validation_report(tables))
+    failed = [t.name for t in tables if not t.ok]
+    print(f"\n{len(tables) - len(failed)} passed, {len(failed)} failed"
+          + (f": tables {', '.join(failed)}" if failed else ""))
+    return 1 if failed else 0
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="mhdscram",
@@ -74,6 +106,26 @@ def _parser() -> argparse.ArgumentParser:
                         "h = integral Cp dT, or calorically perfect gamma = 1.4")
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
     p.set_defaults(run=cmd_inlet)
+
+    p = sub.add_parser("evaluate", help=cmd_evaluate.__doc__, description=cmd_evaluate.__doc__)
+    p.add_argument("--mach", type=float, required=True, help="flight Mach number M0")
+    p.add_argument("--magnetic-field", type=float, default=0.5, help="B [T] (default 0.5)")
+    p.add_argument("--load-factor", type=float, default=1.6, help="eta = uB/E (default 1.6)")
+    p.add_argument("--conductivity", type=float, default=100.0,
+                   help="sigma [S/m] (default 100)")
+    p.add_argument("--generator-angle-deg", type=float, default=0.0,
+                   help="generator expansion angle [deg] (default 0)")
+    p.add_argument("--no-mhd", action="store_true", help="switch the generator's field off")
+    p.add_argument("--no-choke-rule", action="store_true",
+                   help="march the geometry as given (no 0.2 deg choke bumps)")
+    p.add_argument("--enthalpy", choices=("thesis", "thermally-perfect"), default="thesis",
+                   help="h = Cp(T) T as in the thesis (default) or h = integral Cp dT")
+    p.add_argument("--json", action="store_true", help="print JSON instead of tables")
+    p.set_defaults(run=cmd_evaluate)
+
+    p = sub.add_parser("validate", help=cmd_validate.__doc__, description=cmd_validate.__doc__)
+    p.add_argument("--table", help="one table: 4.3 ... 4.13, or 5 (headline results)")
+    p.set_defaults(run=cmd_validate)
     return parser
 
 

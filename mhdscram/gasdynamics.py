@@ -268,16 +268,29 @@ def fanno_parameter(M, gamma):
         (gamma + 1.0) * m2 / (2.0 + (gamma - 1.0) * m2))
 
 
-def fanno_mach(M1, chi, gamma, iterations=12):
+def fanno_mach(M1, chi, gamma, bisections=48, polish=2):
     """Mach number after a Fanno duct: F(M2^2) = F(M1^2) + chi on M1's branch.
 
-    Newton in M^2 from M1, with dF/dM^2 of eq. 4.7.2.5.
+    F is monotonic on each branch but has a flat maximum at choking, where
+    Newton misbehaves; so the root is bracketed between M1 and 1 (friction
+    drives the flow towards Mach 1), bisected, then polished by Newton steps
+    in M^2 with dF/dM^2 of eq. 4.7.2.5.
     """
     target = fanno_F(M1, gamma) + chi
+    lo, hi = nx.fmin(M1, 1.0), nx.fmax(M1, 1.0)
+    supersonic = M1 > 1.0
+    for _ in range(bisections):
+        mid = 0.5 * (lo + hi)
+        # on either branch F increases towards M = 1
+        towards_sonic = fanno_F(mid, gamma) < target
+        move_lo = nx.where(supersonic, 0.0, 1.0) * towards_sonic + nx.where(
+            supersonic, 1.0, 0.0) * (1.0 - towards_sonic)
+        lo = nx.where(move_lo > 0.5, mid, lo)
+        hi = nx.where(move_lo > 0.5, hi, mid)
     m2 = nx.newton(
         lambda m2: fanno_F(nx.sqrt(m2), gamma) - target,
         lambda m2: (1.0 - m2) / (m2**2 * (1.0 + 0.5 * (gamma - 1.0) * m2)),
-        M1**2, iterations)
+        (0.5 * (lo + hi)) ** 2, polish)
     return nx.sqrt(m2)
 
 

@@ -33,3 +33,59 @@ def _cell(value, fmt: str) -> str:
     if value is None:
         return "-"
     return fmt.format(value)
+
+
+FIGURES_OF_MERIT = (
+    ("isp", "Isp [s]", "eq. 5.2"), ("isp_balanced", "Isp, thermally balanced [s]", "eq. 5.3"),
+    ("mhd_isp", "MHD_sp (thesis power) [s]", "eqs. 5.4-5.5"),
+    ("total_isp", "total Isp (thesis) [s]", "eq. 5.7"),
+    ("percent_mhd", "%MHD (thesis) [%]", "eq. 5.9"),
+    ("mhd_isp_delivered", "MHD_sp (delivered power) [s]", "-mdot sum dq_EM"),
+    ("total_isp_delivered", "total Isp (delivered) [s]", ""),
+    ("percent_mhd_delivered", "%MHD (delivered) [%]", ""),
+    ("thrust", "thrust [N]", "eq. 5.1"),
+    ("lorentz_power", "Lorentz-force power [W]", "eq. 5.4 (counts Joule heat)"),
+    ("electric_power", "electric power to the load [W]", "-mdot sum dq_EM"),
+    ("fuel_flow", "fuel flow [kg/s]", "eq. 4.3.1"),
+    ("fuel_flow_balanced", "fuel flow with coolant [kg/s]", "section 4.5"),
+    ("fuel_injection_temperature", "fuel injection Tt [K]", "section 4.5"),
+    ("min_mach_combustor", "min Mach, combustor", ""),
+    ("min_mach_generator", "min Mach, generator", ""),
+    ("max_temperature", "max static T [K]", "combustor and generator"),
+    ("ideal_isp", "ideal Isp [s]", "appendix C"),
+)
+
+
+def engine_summary(result) -> str:
+    """Station table, figures of merit and forces of an EngineResult."""
+    head = (f"Engine at M0 = {result.mach:g}: B = {result.magnetic_field:g} T, "
+            f"eta = {result.load_factor:g}, sigma = {result.conductivity:g} S/m, "
+            f"theta_M = {result.generator_angle_deg:g} deg, "
+            f"theta_B = {result.combustor_angle_deg:g} deg"
+            + ("" if result.mhd else " (MHD off)"))
+    stations = table(result.stations.items(), STATION_COLUMNS)
+    merit = table(((label, {"v": getattr(result, key), "s": source})
+                   for key, label, source in FIGURES_OF_MERIT),
+                  (("v", "value", "{:.6g}"), ("s", "source", "{}")), "figure of merit")
+    forces = table(((name, {"f": value}) for name, value in result.forces.items()),
+                   (("f", "axial force [N]", "{:.1f}"),), "component")
+    return "\n\n".join([head, stations, merit, forces])
+
+
+def validation_report(tables) -> str:
+    """Thesis value, ours, relative error and allowance for every cell of each table."""
+    blocks = []
+    for t in tables:
+        lines = [f"Table {t.name}: {t.title}" + ("" if t.ok else "   << FAILED")]
+        if t.note:
+            lines.append(f"  note: {t.note}")
+        for row in t.rows:
+            cells = "  ".join(
+                f"{c.column} {c.thesis} | {c.ours:.6g} "
+                + (f"({c.error:.3g} abs, <= {c.allowed:g})" if c.absolute
+                   else f"({100 * c.error:.3f}% <= {100 * c.allowed:.3f}%)")
+                + ("" if c.ok else " FAIL")
+                for c in row.cells)
+            lines.append(f"  {row.label}: {cells}")
+        blocks.append("\n".join(lines))
+    return "\n\n".join(blocks)
