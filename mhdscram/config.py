@@ -73,7 +73,7 @@ class EngineConfig:
     combustor_steps: int = 200
     generator_steps: int = 200
     nozzle_closed_steps: int = 20
-    nozzle_open_steps: int = 60
+    nozzle_open_steps: int = 40
 
     def __post_init__(self):
         if self.enthalpy not in ("thesis", "thermally_perfect"):

@@ -31,6 +31,7 @@ work, top-surface force).
 from __future__ import annotations
 
 import shutil
+import tempfile
 from dataclasses import dataclass
 from typing import Callable
 
@@ -113,7 +114,8 @@ def _jit_options(compile_step: bool) -> dict:
     if not (compile_step and compiler_available()):
         return {}
     return {"jit": True, "compiler": "shell", "jit_cleanup": True,
-            "jit_options": {"flags": ["-O1"], "verbose": False}}
+            "jit_options": {"flags": ["-O1"], "verbose": False,
+                            "directory": tempfile.gettempdir()}}
 
 
 def _rk4_step(name, rhs, n_param, sonic_floor, compile_step=False):
@@ -129,7 +131,10 @@ def _rk4_step(name, rhs, n_param, sonic_floor, compile_step=False):
     k3 = f(y + 0.5 * h * k2)
     k4 = f(y + h * k3)
     y_next = y + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return ca.Function(f"{name}_rk4", [y, h, p], [y_next], _jit_options(compile_step))
+    try:
+        return ca.Function(f"{name}_rk4", [y, h, p], [y_next], _jit_options(compile_step))
+    except RuntimeError:  # the compiler failed: the virtual machine gives the same numbers
+        return ca.Function(f"{name}_rk4", [y, h, p], [y_next])
 
 
 def build_march(name: str, rhs: Callable, n_param: int, steps: int,

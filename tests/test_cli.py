@@ -42,3 +42,44 @@ def test_python_dash_m_entry_point():
     done = subprocess.run([sys.executable, "-m", "mhdscram", "inlet", "--mach", "15"],
                           capture_output=True, text=True, check=True)
     assert "inlet_exit" in done.stdout
+
+
+def test_evaluate_tables(capsys):
+    assert main(["evaluate", "--mach", "8"]) == 0
+    out = capsys.readouterr().out
+    for label in ("combustor_exit", "generator_exit", "nozzle_exit", "total Isp (thesis)",
+                  "electric power to the load", "nozzle_open"):
+        assert label in out
+
+
+def test_evaluate_json_and_options(capsys):
+    assert main(["evaluate", "--mach", "12", "--magnetic-field", "1.0", "--load-factor", "2",
+                 "--generator-angle-deg", "2", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["magnetic_field"] == 1.0 and data["generator_angle_deg"] == 2.0
+    assert data["lorentz_power"] / data["electric_power"] == pytest.approx(2.0)
+    assert main(["evaluate", "--mach", "12", "--no-mhd", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["electric_power"] == 0.0
+
+
+def test_evaluate_bad_input_exits_1_naming_the_field(capsys):
+    assert main(["evaluate", "--mach", "8", "--load-factor", "0.5"]) == 1
+    err = capsys.readouterr().err
+    assert "load_factor" in err and "Traceback" not in err
+
+
+def test_evaluate_model_limit_exits_1(capsys):
+    assert main(["evaluate", "--mach", "8", "--magnetic-field", "2.5", "--conductivity", "500",
+                 "--load-factor", "3"]) == 1
+    assert "generator" in capsys.readouterr().err
+
+
+def test_validate_one_table(capsys):
+    assert main(["validate", "--table", "4.10"]) == 0
+    out = capsys.readouterr().out
+    assert "Table 4.10" in out and "1 passed, 0 failed" in out
+
+
+def test_validate_unknown_table(capsys):
+    assert main(["validate", "--table", "9.9"]) == 1
+    assert "unknown table" in capsys.readouterr().err

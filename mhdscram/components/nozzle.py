@@ -63,7 +63,7 @@ def plume_mismatch(mach_exp, mach, pressure, gamma, mach0, pressure0, gamma0):
             dlog_exp - dlog_shock * dtheta, theta)
 
 
-def plume_deflection(mach, pressure, gamma, mach0, pressure0, gamma0, iterations=5):
+def plume_deflection(mach, pressure, gamma, mach0, pressure0, gamma0, iterations=4):
     """Pseudo-surface deflection theta [rad] with P_exp = P_shock (eq. 4.6.2.7); 0 if P <= P0.
 
     The unknown is the expanded Mach number (so no inverse Prandtl-Meyer is

@@ -1,0 +1,184 @@
+"""The whole engine: headline results, energy accounting, convergence, gradients, limits."""
+
+import json
+import math
+import pathlib
+import sys
+
+import casadi as ca
+import numpy as np
+import pytest
+
+import mhdscram as ms
+from mhdscram import validation
+from mhdscram.config import EngineConfig
+from mhdscram.engine import BASE_CASE, DESIGN, engine_function, flowpath, outputs
+
+
+@pytest.fixture(scope="module")
+def base8():
+    return ms.evaluate(8)
+
+
+def test_section_5_headline_results():
+    """Penalty 26.4 s at M8 and 108 s at M16 (1%), gap to ideal 2615-2746 s (1%),
+    no balance effect below M13, ~4.3% of ideal at M16, combustor never opens."""
+    table = validation.headline()
+    failures = [f"{row.label}: {c.column} thesis {c.thesis} ours {c.ours:.6g}"
+                for row in table.rows for c in row.cells if not c.ok]
+    assert not failures, "\n".join(failures)
+
+
+def test_lorentz_over_electric_power_is_the_load_factor():
+    for eta in (1.2, 1.6, 2.5):
+        r = ms.evaluate(10, load_factor=eta, magnetic_field=1.0)
+        assert r.lorentz_power / r.electric_power == pytest.approx(eta, rel=1e-12)
+
+
+@pytest.mark.parametrize("mach, field", [(8.0, 0.5), (13.0, 1.2)])
+def test_generator_energy_balance(mach, field):
+    """mdot (ht_in - ht_out) of the generator = delivered power + wall heat."""
+    design = dict(BASE_CASE, magnetic_field=field)
+    path = flowpath(mach, design)
+    gen = path.generator
+
+    def total_enthalpy(s):
+        return s.gas.h(s.temperature) + 0.5 * s.velocity**2
+
+    mdot = path.mixer.mass_flow
+    drop = mdot * (total_enthalpy(gen.inflow) - total_enthalpy(gen.outflow))
+    delivered = -mdot * gen.integral("em_heat")
+    wall = -mdot * gen.integral("wall_heat")
+    assert drop == pytest.approx(delivered + wall, rel=1e-9)
+    assert delivered > 0 and wall > 0
+
+
+def test_delivered_power_peaks_at_load_factor_two():
+    """sigma u B^2 (1/eta - 1/eta^2) is largest at eta = 2 (thesis-reading.md)."""
+    powers = {eta: ms.evaluate(8, load_factor=eta).electric_power for eta in (1.6, 2.0, 2.5)}
+    assert powers[2.0] > powers[1.6] and powers[2.0] > powers[2.5]
+
+
+def test_thesis_power_accounting_overstates_total_isp(base8):
+    assert base8.total_isp > base8.isp + base8.mhd_isp_delivered
+    assert base8.total_isp_delivered < ms.evaluate(8, mhd=False).isp  # MHD costs thrust
+
+
+@pytest.mark.parametrize("mach", [8.0, 16.0])
+def test_step_refinement(mach):
+    """Figures of merit at the default steps are within 0.05% of twice the steps."""
+    coarse = ms.evaluate(mach, config=EngineConfig())
+    fine = ms.evaluate(mach, config=EngineConfig().with_steps(2.0))
+    for name in ("isp", "mhd_isp", "total_isp", "thrust", "electric_power", "isp_balanced"):
+        assert getattr(coarse, name) == pytest.approx(getattr(fine, name), rel=5e-4), name
+
+
+@pytest.mark.parametrize("formulation", ["exact", "smooth"])
+def test_total_isp_gradient_matches_finite_differences(formulation):
+    f = engine_function(8.0, EngineConfig(formulation=formulation))
+    x = ca.MX.sym("x", len(DESIGN))
+    total = f(*[x[i] for i in range(len(DESIGN))])[f.index_out("total_isp")]
+    jac = ca.Function("j", [x], [ca.jacobian(total, x)])
+    value = ca.Function("v", [x], [total])
+    x0 = np.array([0.5, 1.6, 100.0, 2.0, 0.0])
+    analytic = np.array(jac(x0)).ravel()
+    for i, h in [(0, 1e-4), (1, 1e-4), (3, 1e-4)]:  # field, load factor, generator angle
+        step = np.zeros(len(DESIGN))
+        step[i] = h
+        numeric = (float(value(x0 + step)) - float(value(x0 - step))) / (2 * h)
+        assert analytic[i] == pytest.approx(numeric, rel=1e-5), DESIGN[i]
+
+
+def test_float_path_equals_the_casadi_function():
+    design = dict(BASE_CASE, magnetic_field=1.1, generator_angle_deg=1.5)
+    floats = outputs(flowpath(11.0, design), EngineConfig())
+    symbolic = engine_function(11.0).call(design)
+    for name in ("isp", "total_isp", "thrust", "electric_power", "min_mach_generator"):
+        assert float(symbolic[name]) == pytest.approx(float(floats[name]), rel=1e-12)
+
+
+@pytest.mark.parametrize("kw, angle", [({"magnetic_field": 2.0}, 2.6),
+                                       ({"magnetic_field": 2.5}, 7.4),
+                                       ({"conductivity": 1000.0}, 0.4)])
+def test_generator_choke_rule_of_thesis_reading(kw, angle):
+    r = ms.evaluate(8, **kw)
+    assert r.generator_angle_deg == pytest.approx(angle, abs=1e-9)
+    assert r.min_mach_generator >= 1.02
+
+
+def test_choke_beyond_repair_is_a_model_limit():
+    with pytest.raises(ms.ModelLimitError, match="generator.*cannot be unchoked"):
+        ms.evaluate(8, magnetic_field=2.5, conductivity=500.0, load_factor=3.0)
+
+
+def test_choking_without_the_rule_is_a_model_limit_not_a_number():
+    with pytest.raises(ms.ModelLimitError) as info:
+        ms.evaluate(8, magnetic_field=2.5, choke_rule=False)
+    assert info.value.component == "generator" and "chokes" in info.value.reason
+
+
+def test_no_mhd_is_zero_field():
+    off = ms.evaluate(12, mhd=False)
+    zero = ms.evaluate(12, magnetic_field=0.0)
+    assert off.isp == pytest.approx(zero.isp, rel=1e-14)
+    assert off.electric_power == 0.0 and off.mhd_isp == 0.0
+
+
+@pytest.mark.parametrize("kw, field", [({"load_factor": 0.9}, "load_factor"),
+                                       ({"conductivity": -1.0}, "conductivity"),
+                                       ({"magnetic_field": -0.1}, "magnetic_field"),
+                                       ({"generator_angle_deg": 50.0}, "generator_angle_deg"),
+                                       ({"magnetic_field": float("nan")}, "magnetic_field")])
+def test_bad_inputs_name_the_field(kw, field):
+    with pytest.raises(ms.InputError) as info:
+        ms.evaluate(8, **kw)
+    assert info.value.field == field
+
+
+def test_mach_outside_the_model_range():
+    with pytest.raises(ms.InputError, match="mach"):
+        ms.evaluate(3.0)
+
+
+def test_result_is_plain_finite_data(base8):
+    data = json.loads(json.dumps(base8.to_dict()))
+    assert set(data["stations"]) >= {"freestream", "inlet_shock1", "inlet_exit",
+                                     "combustor_entry", "combustor_exit", "generator_exit",
+                                     "nozzle_exit"}
+    for station in data["stations"].values():
+        assert set(station) >= {"mach", "pressure", "temperature", "velocity", "density",
+                                "total_pressure", "total_temperature", "area"}
+        assert all(math.isfinite(v) and v > 0 for v in station.values())
+    profile = base8.profiles
+    assert np.all(np.diff(profile["x"]) >= 0) and np.all(profile["temperature"] > 0)
+    assert sum(base8.forces.values()) == pytest.approx(base8.thrust, rel=1e-12)
+    assert base8.combustor_angle_deg == 0.0
+
+
+def test_thermally_perfect_option_runs_and_is_hotter():
+    thesis = ms.evaluate(8)
+    perfect = ms.evaluate(8, config=EngineConfig(enthalpy="thermally_perfect"))
+    assert perfect.stations["inlet_exit"]["temperature"] > thesis.stations["inlet_exit"][
+        "temperature"] + 20.0
+    assert math.isfinite(perfect.isp) and perfect.isp != thesis.isp
+
+
+def _reference_march():
+    path = pathlib.Path(__file__).resolve().parents[1] / "benchmarks"
+    sys.path.insert(0, str(path))
+    try:
+        import reference_march
+    finally:
+        sys.path.remove(str(path))
+    return reference_march
+
+
+@pytest.mark.parametrize("mach, kw", [(10.0, dict(magnetic_field=1.2, load_factor=2.0)),
+                                      (14.0, dict(conductivity=300.0, generator_angle_deg=3.0))])
+def test_agrees_with_the_independent_pure_python_march(mach, kw):
+    """benchmarks/reference_march.py: another reading of the thesis, its own scheme at dx 1e-4."""
+    ref = _reference_march().run(mach, **kw)
+    ours = ms.evaluate(mach, **kw)
+    for name in ("isp", "isp_balanced", "mhd_isp", "total_isp", "percent_mhd", "thrust",
+                 "electric_power"):
+        assert getattr(ours, name) == pytest.approx(ref[name], rel=5e-3), name

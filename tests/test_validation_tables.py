@@ -1,0 +1,44 @@
+"""Tables 4.3-4.13: each component alone, only the named effect on (mhdscram.validation).
+
+Tolerances: 0.1% for table 4.3 (shock angles 0.01 deg), 0.2% for tables
+4.4-4.13, each plus the rounding of the printed number (half a unit of its
+last digit): the issue's acceptance bounds. Every row is checked three ways:
+our model against the thesis' model row and against its theory row, and our
+closed-form theory against its theory row.
+"""
+
+import pytest
+
+from mhdscram import validation
+
+DUCT_TABLES = [name for name in validation.TABLES if name != "5"]
+
+
+@pytest.mark.parametrize("name", DUCT_TABLES)
+def test_table_reproduced(name):
+    table = validation.TABLES[name]()
+    failures = [f"{row.label}: {c.column} thesis {c.thesis} ours {c.ours:.6g} "
+                f"err {c.error:.3g} > {c.allowed:.3g}"
+                for row in table.rows for c in row.cells if not c.ok]
+    assert not failures, "\n".join(failures)
+    assert len(table.rows) >= 9
+
+
+def test_a_wrong_number_fails_its_cell():
+    """The comparison can fail: a cell 0.3% off a 0.2% table is flagged."""
+    cell = validation.Cell("M_e", "2.0000", 2.006, 2e-3)
+    assert not cell.ok
+    assert validation.Cell("M_e", "2.0000", 2.003, 2e-3).ok
+
+
+def test_table_4_4_heat_release_is_the_burn_law():
+    """Rows 2-3: dq = q_comb eta_max with u_B = inlet velocity, alpha 13.3, tau 1 ms."""
+    import math
+
+    from mhdscram.components.combustor import burn_rate
+
+    config = validation.CONFIG
+    for (M, T), dq in [((5.0, 1000.0), 3225900.0), ((6.0, 1500.0), 2794100.0)]:
+        u = M * math.sqrt(1.4 * validation.R_AIR * T)
+        eta_max = 1.0 - math.exp(-burn_rate(config, u) * config.geometry.combustor_length)
+        assert config.fuel.heat_of_combustion * eta_max == pytest.approx(dq, rel=2e-5)
