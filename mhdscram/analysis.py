@@ -210,14 +210,21 @@ def _choke_point(out, config, component, limit):
 ANGLE = {"combustor": "combustor_angle_deg", "generator": "generator_angle_deg"}
 
 
+STALL_BUMPS = 10
+"""Bumps (2 deg at 0.2 deg each) without the choke point moving downstream after which
+a duct counts as impossible to unchoke (the code's "Expansion is not helping")."""
+
+
 def _solve_with_choke_rule(mach, design, config, function):
     """Apply the thesis' choke rules: open the combustor, then the generator, 0.2 deg at a time.
 
     Stops with ModelLimitError when the angle reaches ``config.max_angle_deg`` or when
-    opening moves the choke point upstream ("expansion is not helping", appendix A).
+    ten bumps in a row do not move the choke point downstream (by 1% of the duct).
     """
     limits = {"combustor": config.combustor_min_mach, "generator": config.generator_min_mach}
-    last = {}
+    lengths = {"combustor": config.geometry.combustor_length,
+               "generator": config.geometry.generator_length}
+    furthest, stalls = {}, {}
     while True:
         out = _call(function, design)
         if out is None:
@@ -232,11 +239,15 @@ def _solve_with_choke_rule(mach, design, config, function):
                     break
             else:
                 return out, design
-        if component in last and x < last[component] - 1e-9:
-            raise ModelLimitError(component, f"x = {x:.4f} m",
-                                  f"{reason}; opening it to {design[ANGLE[component]]:g} deg moves "
-                                  "the choke point upstream, so it cannot be unchoked")
-        last[component] = x
+        if x > furthest.get(component, -1.0) + 0.01 * lengths[component]:
+            furthest[component], stalls[component] = x, 0
+        else:
+            stalls[component] = stalls.get(component, 0) + 1
+        if stalls[component] >= STALL_BUMPS:
+            raise ModelLimitError(
+                component, f"x = {x:.4f} m",
+                f"{reason}; opening it to {design[ANGLE[component]]:g} deg no longer moves the "
+                "choke point downstream, so it cannot be unchoked")
         angle = design[ANGLE[component]] + config.choke_step_deg
         if angle >= config.max_angle_deg:
             raise ModelLimitError(component, f"x = {x:.4f} m",
