@@ -162,6 +162,9 @@ def outputs(path: Flowpath, config: EngineConfig) -> dict:
     out["max_temperature_generator"] = nx.vmax(gen.temperature)
     out["max_temperature"] = nx.fmax(out["max_temperature_combustor"],
                                      out["max_temperature_generator"])
+    for name, states in (("combustor", comb), ("generator", gen)):  # path constraints
+        out[f"{name}.mach"] = states.mach
+        out[f"{name}.temperature"] = states.temperature
     for name, value in forces.items():
         out[f"force_{name}"] = value
     stations = {"freestream": intake.freestream, "inlet_shock1": intake.shock1,

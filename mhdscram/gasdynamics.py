@@ -117,7 +117,7 @@ def _cubic_terms(M1, theta, gamma):
     m2, t, a, b = _cubic_coefficients(M1, theta, gamma)
     lam2 = (m2 - 1.0) ** 2 - 3.0 * a * b * t**2
     chi = ((m2 - 1.0) ** 3 - 9.0 * a * (a + 0.25 * (gamma + 1.0) * m2**2) * t**2) / nx.fmax(
-        lam2, 1e-300) ** 1.5
+        lam2, 1e-200) ** 1.5
     return lam2, chi
 
 

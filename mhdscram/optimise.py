@@ -1,0 +1,291 @@
+"""Optimal design: the NLP over the engine function, solved by IPOPT with exact derivatives.
+
+The decision variables are the problem's design variables, each divided by its
+scale so IPOPT sees numbers near one. The engine is the smooth formulation
+(``EngineConfig(formulation="smooth")``): the 1000 K switch, the wall-heat
+clip and the cooling cascade use their smooth forms and the sonic denominator
+is floored, so every function IPOPT sees is twice differentiable. The thesis'
+0.2 deg choke bumps have no place here: angles are continuous variables and
+choking is a constraint at every marched station. Gradients and constraint
+Jacobians come from CasADi's AD through the marches and the rootfinders; the
+Hessian is approximated by L-BFGS (an exact Hessian through the rootfinders
+costs far more than it saves, numerics-findings.md). After the solve the
+optimum is re-evaluated with the exact model and both figures are reported.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import math
+import time
+from dataclasses import asdict, dataclass, field
+from typing import Callable
+
+import casadi as ca
+import numpy as np
+
+from .analysis import EngineResult, evaluate
+from .config import EngineConfig
+from .engine import DESIGN, engine_function
+from .errors import MhdscramError
+from .problem import PATH_CONSTRAINTS, Bound, Problem, resolve_callable
+
+ACTIVE_TOLERANCE = 1e-4
+"""A constraint or bound is active when within this fraction of its scale of the limit."""
+
+
+@dataclass(frozen=True)
+class Constraint:
+    """A constraint given in Python: ``lower <= function(outputs, design) <= upper``."""
+
+    function: Callable
+    lower: float | None = None
+    upper: float | None = None
+    name: str = ""
+
+
+@dataclass(frozen=True)
+class OptimisationResult:
+    """What an optimisation found, whether or not IPOPT converged.
+
+    ``design`` (name -> value, SI/degrees), ``objective`` (smooth model, in the
+    output's units), ``objective_exact`` (the exact model at the same design, or None
+    if the exact model rejects it, with ``exact_error``), ``engine`` (the exact
+    EngineResult at the optimum), ``constraints`` (each: name, value, value_exact,
+    lower, upper, active), ``variables`` (value, bounds, at_bound), ``status`` and
+    ``success`` (IPOPT's), ``iterations``, ``timings`` [s].
+    """
+
+    problem: str
+    success: bool
+    status: str
+    design: dict
+    objective_name: str
+    sense: str
+    objective: float
+    objective_exact: float | None
+    constraints: list
+    variables: list
+    iterations: int
+    timings: dict
+    engine: EngineResult | None = field(repr=False, default=None)
+    exact_error: str | None = None
+
+    @property
+    def active(self) -> list:
+        """Names of the active constraints and bounds."""
+        return ([c["name"] for c in self.constraints if c["active"]]
+                + [f"{v['name']} ({v['at_bound']} bound)" for v in self.variables if v["at_bound"]])
+
+    def to_dict(self) -> dict:
+        data = asdict(self)
+        data["engine"] = self.engine.to_dict() if self.engine is not None else None
+        data["active"] = self.active
+        return data
+
+
+def _expression(item, outputs, design):
+    """An objective or constraint as an MX expression: output name, reference or callable."""
+    if callable(item):
+        return item(outputs, design)
+    if ":" in item:
+        return resolve_callable(item)(outputs, design)
+    return outputs[item]
+
+
+def _constraint_rows(bound, outputs, design):
+    """(name, vector expression, scale, kind) of a constraint."""
+    if isinstance(bound, Constraint):
+        return bound.name or getattr(bound.function, "__name__", "constraint"), ca.vec(
+            _expression(bound.function, outputs, design)), "callable"
+    if bound.name in PATH_CONSTRAINTS:
+        rows = [ca.vec(outputs[r]) for r in PATH_CONSTRAINTS[bound.name]]
+        return bound.name, ca.vertcat(*rows), "path"
+    return bound.name, ca.vec(_expression(bound.name, outputs, design)), "scalar"
+
+
+def _numbers(value) -> np.ndarray:
+    return np.asarray(value.full() if isinstance(value, ca.DM) else value, dtype=float).ravel()
+
+
+REFERENCES = (("isp", 1000.0), ("power", 1.0e6), ("thrust", 1.0e4), ("temperature", 1000.0),
+              ("heat", 1.0e6), ("percent", 10.0), ("flow", 1.0), ("mach", 1.0))
+"""Physical reference sizes of outputs, by a word in their name: IPOPT sees output/reference."""
+
+
+def reference(name: str) -> float:
+    """Reference size of a named output (1 when no word matches)."""
+    return next((size for word, size in REFERENCES if word in name), 1.0)
+
+
+def _magnitude(value) -> float:
+    """Order of magnitude (a power of ten) of a callable's value, its reference size."""
+    numbers = np.abs(_numbers(value))
+    largest = float(np.max(numbers)) if numbers.size else 0.0
+    return 10.0 ** math.floor(math.log10(largest)) if math.isfinite(largest) and largest > 0 else 1.0
+
+
+@dataclass(frozen=True, eq=False)
+class _Nlp:
+    """A built NLP: the IPOPT solver, the evaluator of objective and rows, the scales."""
+
+    solver: ca.Function
+    probe: ca.Function
+    names: list
+    kinds: list
+    scales: list
+    sizes: list
+
+
+_SOLVERS: dict = {}
+"""Built NLPs by structure. Keeping a solver alive keeps CasADi's compiled derivative
+functions alive, so a second solve of the same structure starts at once."""
+
+
+def _build(problem: Problem, objective, items, config: EngineConfig) -> _Nlp:
+    function = engine_function(float(problem.mach), config)
+    variables = problem.design_variables
+    x = ca.MX.sym("x", len(variables))
+    fixed_names = [k for k in DESIGN if k not in problem.variable_names]
+    p = ca.MX.sym("p", len(fixed_names))
+    design = {k: p[i] for i, k in enumerate(fixed_names)}
+    design.update({v.name: x[i] * v.reference for i, v in enumerate(variables)})
+    outputs = function.call({k: design[k] for k in DESIGN})
+    goal = _expression(objective if objective is not None else problem.objective, outputs, design)
+    rows = [_constraint_rows(b, outputs, design) for b in items]
+    probe = ca.Function("probe", [x, p], [goal] + [r for _, r, _ in rows])
+    x0 = [v.initial / v.reference for v in variables]
+    p0 = [problem.fixed_design()[k] for k in fixed_names]
+    with _quiet():
+        start = probe(x0, p0)
+    named_goal = objective is None and ":" not in problem.objective
+    goal_scale = reference(problem.objective) if named_goal else _magnitude(start[0])
+    scales = [reference(name) if kind != "callable" else _magnitude(v)
+              for (name, _, kind), v in zip(rows, start[1:])]
+    sign = -1.0 if problem.sense == "maximize" else 1.0
+    g = ca.vertcat(*[r / s for (_, r, _), s in zip(rows, scales)]) if rows else ca.MX(0, 1)
+    solver = ca.nlpsol("design", "ipopt", {"x": x, "p": p, "f": sign * goal / goal_scale, "g": g}, {
+        "ipopt.hessian_approximation": "limited-memory", "ipopt.print_level": 0,
+        "ipopt.max_iter": problem.max_iter, "ipopt.tol": problem.tolerance, "ipopt.sb": "yes",
+        "print_time": False})
+    return _Nlp(solver, probe, [n for n, _, _ in rows], [k for _, _, k in rows], scales,
+                [r.numel() for _, r, _ in rows])
+
+
+def _structure_key(problem: Problem, objective, items, config):
+    """What an NLP's structure depends on (not the start, the bounds or the fixed values)."""
+    variables = tuple((v.name, v.reference) for v in problem.design_variables)
+    constraints = tuple(b.name if isinstance(b, Bound) else (b.function, b.name) for b in items)
+    return (float(problem.mach), config, variables, problem.objective, problem.sense, objective,
+            constraints, problem.max_iter, problem.tolerance)
+
+
+def optimise(problem: Problem, objective=None, constraints=(), *,
+             config: EngineConfig | None = None, print_level: int = 0) -> OptimisationResult:
+    """Solve a design problem with IPOPT.
+
+    Parameters
+    ----------
+    problem : Problem (from :func:`~mhdscram.load_problem` or built in code)
+    objective : optional callable ``f(outputs, design) -> expression`` replacing the
+        problem's objective (maximised or minimised as the problem says); ``outputs``
+        maps every EngineResult scalar name (and ``combustor.mach`` etc. rows) to CasADi
+        expressions, ``design`` every design input name to its expression.
+    constraints : extra :class:`Constraint` objects (or ``(function, lower, upper)``)
+    config : the engine configuration (default: the problem's physics, smooth
+        formulation)
+    """
+    start = time.perf_counter()
+    config = config or EngineConfig(enthalpy=problem.enthalpy, formulation="smooth")
+    extra = [c if isinstance(c, Constraint) else Constraint(*c) for c in constraints]
+    items = list(problem.all_constraints()) + extra
+    key = _structure_key(problem, objective, items, config)
+    if key not in _SOLVERS:
+        _SOLVERS[key] = _build(problem, objective, items, config)
+    nlp = _SOLVERS[key]
+    built = time.perf_counter()
+    variables = problem.design_variables
+    p0 = [problem.fixed_design()[k] for k in DESIGN if k not in problem.variable_names]
+    lbg, ubg = [], []
+    for b, n, s in zip(items, nlp.sizes, nlp.scales):
+        lbg += [(-np.inf if b.lower is None else b.lower / s)] * n
+        ubg += [(np.inf if b.upper is None else b.upper / s)] * n
+    with _quiet():
+        solution = nlp.solver(
+            x0=[v.initial / v.reference for v in variables], p=p0,
+            lbx=[v.lower / v.reference for v in variables],
+            ubx=[v.upper / v.reference for v in variables], lbg=lbg, ubg=ubg)
+    solved = time.perf_counter()
+    stats = nlp.solver.stats()
+    x_opt = np.array(solution["x"]).ravel()
+    best = {v.name: float(x_opt[i] * v.reference) for i, v in enumerate(variables)}
+    full = {**problem.fixed_design(), **best}
+    with _quiet():
+        final = nlp.probe(x_opt, p0)
+    exact, exact_error = _recheck(problem, full)
+    constraint_report = [
+        _constraint_report(b, name, kind, _numbers(v), exact, s)
+        for b, name, kind, v, s in zip(items, nlp.names, nlp.kinds, final[1:], nlp.scales)]
+    objective_exact = None
+    if exact is not None and objective is None and ":" not in problem.objective:
+        objective_exact = float(getattr(exact, problem.objective))
+    return OptimisationResult(
+        problem=problem.name, success=bool(stats["success"]), status=stats["return_status"],
+        design=full, objective_name=(problem.objective if objective is None
+                                     else getattr(objective, "__name__", "custom")),
+        sense=problem.sense, objective=float(_numbers(final[0])[0]),
+        objective_exact=objective_exact, constraints=constraint_report,
+        variables=[_variable_report(v, best[v.name]) for v in variables],
+        iterations=int(stats["iter_count"]),
+        timings={"build": built - start, "solve": solved - built,
+                 "recheck": time.perf_counter() - solved},
+        engine=exact, exact_error=exact_error)
+
+
+@contextlib.contextmanager
+def _quiet():
+    """Keep CasADi's reports of failed trial evaluations off the user's terminal."""
+    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+        yield
+
+
+def _recheck(problem: Problem, design: dict):
+    """The exact model (thesis switches, no choke bumps) at the optimum."""
+    try:
+        return evaluate(problem.mach, **{k: design[k] for k in DESIGN}, choke_rule=False,
+                        config=EngineConfig(enthalpy=problem.enthalpy)), None
+    except MhdscramError as error:
+        return None, str(error)
+
+
+def _extremum(bound, values):
+    if bound.lower is not None and bound.upper is None:
+        return float(np.min(values))
+    if bound.upper is not None and bound.lower is None:
+        return float(np.max(values))
+    return float(values[0]) if values.size == 1 else float(np.min(values))
+
+
+def _constraint_report(bound, name, kind, values, exact, scale):
+    value = _extremum(bound, values)
+    exact_value = None
+    if exact is not None and kind in ("path", "scalar") and isinstance(bound, Bound):
+        exact_value = float(getattr(exact, bound.name))
+    active = any(limit is not None and abs(value - limit) <= ACTIVE_TOLERANCE * scale
+                 for limit in (bound.lower, bound.upper))
+    satisfied = None if exact_value is None else bool(
+        (bound.lower is None or exact_value >= bound.lower - ACTIVE_TOLERANCE * scale)
+        and (bound.upper is None or exact_value <= bound.upper + ACTIVE_TOLERANCE * scale))
+    return {"name": name, "kind": kind, "value": value, "value_exact": exact_value,
+            "lower": bound.lower, "upper": bound.upper, "active": bool(active),
+            "satisfied_exact": satisfied}
+
+
+def _variable_report(v, value):
+    span = max(v.upper - v.lower, 1e-12)
+    at = ("lower" if abs(value - v.lower) <= ACTIVE_TOLERANCE * span else
+          "upper" if abs(value - v.upper) <= ACTIVE_TOLERANCE * span else None)
+    return {"name": v.name, "value": value, "lower": v.lower, "upper": v.upper,
+            "initial": v.initial, "at_bound": at}
+
