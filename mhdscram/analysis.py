@@ -292,7 +292,10 @@ def _result(mach, design, mhd, out, config: EngineConfig) -> EngineResult:
     stations = {s: {f: out[f"{s}.{f}"] for f in eng.STATION_FIELDS} for s in eng.STATIONS}
     forces = {name: out[f"force_{name}"] for name in eng.FORCES}
     profiles = {name: np.asarray(out[f"profile.{name}"]) for name in eng.PROFILE_FIELDS}
+    geo = config.geometry
     options = {"enthalpy": config.enthalpy, "formulation": config.formulation,
+               "lengths": [geo.combustor_length, geo.combustor_length + geo.generator_length,
+                           geo.combustor_length + geo.generator_length + geo.nozzle_length],
                "steps": {"combustor": config.combustor_steps,
                          "generator": config.generator_steps,
                          "nozzle_closed": config.nozzle_closed_steps,

@@ -92,6 +92,70 @@ def cmd_validate(args) -> int:
     return 1 if failed else 0
 
 
+BUILTIN_PROBLEM = "thesis_base_case.yaml"
+"""``mhdscram optimise`` with no FILE: the package copy of designs/thesis_base_case.yaml."""
+
+
+def _problem(args):
+    from importlib import resources
+
+    from .problem import load_problem, problem_from_text
+
+    if args.file is None:
+        text = resources.files("mhdscram").joinpath("data", BUILTIN_PROBLEM).read_text()
+        return problem_from_text(text, f"(built-in) {BUILTIN_PROBLEM}", args.set)
+    return load_problem(args.file, args.set)
+
+
+def cmd_check(args) -> int:
+    """Validate a design problem file; report every problem as file:line: key.path: message."""
+    from .problem import ProblemError
+
+    try:
+        problem = _problem(args)
+    except ProblemError as error:
+        print("\n".join(error.lines()), file=sys.stderr)
+        return 1
+    print(f"{args.file or BUILTIN_PROBLEM}: ok ({problem.name}: {problem.sense} "
+          f"{problem.objective} over {', '.join(problem.variable_names)} at M{problem.mach:g})")
+    return 0
+
+
+def cmd_optimise(args) -> int:
+    """Optimise a design problem (default: the thesis base case) and write the result."""
+    from pathlib import Path
+
+    from .optimise import optimise
+    from .plots import profile_figure, save
+    from .problem import ProblemError
+    from .report import optimisation_summary
+
+    try:
+        problem = _problem(args)
+    except ProblemError as error:
+        print("\n".join(error.lines()), file=sys.stderr)
+        return 1
+    result = optimise(problem)
+    out = Path(args.output or Path("results") / problem.name)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "result.json").write_text(json.dumps(result.to_dict(), indent=2))
+    if result.engine is not None:
+        save(profile_figure(result.engine, f"{problem.name}: optimum (exact model)"),
+             out / "profile.png")
+    print(optimisation_summary(result))
+    print(f"\nwrote {out / 'result.json'}" + (f" and {out / 'profile.png'}"
+                                               if result.engine is not None else ""))
+    if not result.success:
+        print(f"mhdscram optimise: IPOPT stopped without a solution ({result.status}); "
+              "the best point found is in result.json", file=sys.stderr)
+        return 2
+    if result.engine is None:
+        print(f"mhdscram optimise: the exact model rejects the optimum: {result.exact_error}",
+              file=sys.stderr)
+        return 2
+    return 0
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="mhdscram",
@@ -122,6 +186,18 @@ def _parser() -> argparse.ArgumentParser:
                    help="h = Cp(T) T as in the thesis (default) or h = integral Cp dT")
     p.add_argument("--json", action="store_true", help="print JSON instead of tables")
     p.set_defaults(run=cmd_evaluate)
+
+    for name, fn in (("optimise", cmd_optimise), ("check", cmd_check)):
+        p = sub.add_parser(name, help=fn.__doc__, description=fn.__doc__,
+                           aliases=["optimize"] if name == "optimise" else [])
+        p.add_argument("file", nargs="?" if name == "optimise" else None, default=None,
+                       help="YAML design problem" + (" (default: the built-in thesis base case)"
+                                                     if name == "optimise" else ""))
+        p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                       help="override a value, e.g. --set flight.mach=10 (repeatable)")
+        if name == "optimise":
+            p.add_argument("-o", "--output", help="output folder (default results/NAME)")
+        p.set_defaults(run=fn)
 
     p = sub.add_parser("validate", help=cmd_validate.__doc__, description=cmd_validate.__doc__)
     p.add_argument("--table", help="one table: 4.3 ... 4.13, or 5 (headline results)")

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import importlib
 import math
+import re
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Callable
@@ -103,7 +104,7 @@ class Problem:
     enthalpy: str = "thesis"
     description: str = ""
     max_iter: int = 200
-    tolerance: float = 1e-8
+    tolerance: float = 1e-6
 
     def __post_init__(self):
         object.__setattr__(self, "design_variables", tuple(
@@ -275,6 +276,16 @@ VARIABLE_KEYS = {"initial", "lower", "upper", "scale"}
 BOUND_KEYS = {"lower", "upper"}
 
 
+class _Loader(yaml.SafeLoader):
+    """YAML 1.1 with YAML 1.2's floats: ``1.0e5`` is a number, as users write it."""
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)$"),
+    list("-+0123456789."))
+
+
 def _compose(node, path, lines):
     """YAML node -> Python data, recording the line of every key path."""
     lines[path] = node.start_mark.line + 1
@@ -294,7 +305,7 @@ def _compose(node, path, lines):
 def parse(text: str, source: str = "<problem>") -> tuple[dict, dict]:
     """YAML text -> (data, line of each key path); syntax errors become ProblemError."""
     try:
-        node = yaml.compose(text)
+        node = yaml.compose(text, Loader=_Loader)
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         line = mark.line + 1 if mark is not None else None
@@ -311,7 +322,7 @@ def set_value(data: dict, assignment: str) -> dict:
     key, sep, raw = assignment.partition("=")
     if not sep or not key:
         raise ProblemError([(None, assignment, "expected key.path=value")], "--set")
-    value = yaml.safe_load(raw)
+    value = yaml.load(raw, Loader=_Loader)  # noqa: S506 (a SafeLoader subclass)
     out = _deep_copy(data)
     node = out
     parts = key.split(".")
@@ -394,7 +405,7 @@ def _from_data(data: dict) -> Problem:
         constraints=[Bound(n, s.get("lower"), s.get("upper"))
                      for n, s in (data.get("constraints") or {}).items()],
         enthalpy=physics.get("enthalpy", "thesis"),
-        max_iter=solver.get("max_iter", 200), tolerance=solver.get("tolerance", 1e-8))
+        max_iter=solver.get("max_iter", 200), tolerance=solver.get("tolerance", 1e-6))
 
 
 def _line_for(path, lines):

@@ -89,3 +89,27 @@ def validation_report(tables) -> str:
             lines.append(f"  {row.label}: {cells}")
         blocks.append("\n".join(lines))
     return "\n\n".join(blocks)
+
+
+def optimisation_summary(result) -> str:
+    """Design, objective, active constraints and the exact-model re-check of a solve."""
+    head = (f"{result.problem}: {result.sense} {result.objective_name} -> "
+            f"{'solved' if result.success else 'NOT solved'} ({result.status}, "
+            f"{result.iterations} iterations, build {result.timings['build']:.2f} s, "
+            f"solve {result.timings['solve']:.2f} s)")
+    variables = table(((v["name"], v) for v in result.variables),
+                      (("value", "optimum", "{:.6g}"), ("lower", "lower", "{:g}"),
+                       ("upper", "upper", "{:g}"), ("at_bound", "at bound", "{}")),
+                      "design variable")
+    constraints = table(((c["name"], c) for c in result.constraints),
+                        (("value", "smooth model", "{:.6g}"), ("value_exact", "exact model", "{:.6g}"),
+                         ("lower", "lower", "{:g}"), ("upper", "upper", "{:g}"),
+                         ("active", "active", "{}")), "constraint")
+    exact = ("exact model: " + (f"{result.objective_name} = {result.objective_exact:.6g}"
+                                if result.objective_exact is not None else "accepts the optimum")
+             if result.engine is not None else f"exact model rejects the optimum: "
+                                               f"{result.exact_error}")
+    lines = [head, "", variables, "", constraints, "",
+             f"objective (smooth model): {result.objective:.6g}", exact,
+             "active: " + (", ".join(result.active) or "none (interior optimum)")]
+    return "\n".join(lines)

@@ -1,0 +1,55 @@
+"""Figures. Each function takes an optional ``ax``/``fig``, returns the Figure and never shows it."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")  # files, not windows: the CLI and the tests have no display
+import matplotlib.pyplot as plt  # noqa: E402
+
+COMPONENTS = ("inlet", "combustor", "generator", "nozzle")
+
+
+def profile_figure(result, title: str | None = None):
+    """Mach number, static temperature and pressure along the flowpath of an EngineResult.
+
+    Component boundaries are shaded; x is measured from the vehicle nose [m].
+    """
+    profiles = result.profiles
+    fig, axes = plt.subplots(3, 1, sharex=True, figsize=(7.5, 7.5), constrained_layout=True)
+    series = (("mach", "Mach number [-]", 1.0), ("temperature", "static temperature [K]", 1.0),
+              ("pressure", "static pressure [kPa]", 1e-3))
+    x = profiles["x"]
+    for ax, (name, label, factor) in zip(axes, series):
+        ax.plot(x, profiles[name] * factor, color="C0", lw=1.6)
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    _shade_components(axes, result)
+    axes[1].axhline(3500.0, color="C3", lw=0.8, ls="--", label="3500 K")
+    axes[0].axhline(1.0, color="0.4", lw=0.8, ls=":")
+    axes[-1].set_yscale("log")
+    axes[-1].set_xlabel("distance from the nose x [m]")
+    fig.suptitle(title or (f"M0 = {result.mach:g}: B = {result.magnetic_field:.3g} T, "
+                                f"eta = {result.load_factor:.3g}, theta_M = "
+                                f"{result.generator_angle_deg:.3g} deg"))
+    return fig
+
+
+def _shade_components(axes, result):
+    x = result.profiles["x"]
+    inlet_end = x[2]
+    lengths = result.options.get("lengths")
+    edges = [0.0, inlet_end] + ([inlet_end + s for s in lengths] if lengths else [])
+    for ax in axes:
+        for i in range(len(edges) - 1):
+            if i % 2:
+                ax.axvspan(edges[i], edges[i + 1], color="0.92", zorder=0)
+    for left, right, name in zip(edges[:-1], edges[1:], COMPONENTS):
+        axes[0].text(0.5 * (left + right), 1.02, name, transform=axes[0].get_xaxis_transform(),
+                     ha="center", va="bottom", fontsize=7, color="0.35",
+                     rotation=0 if right - left > 1.0 else 45)
+
+
+def save(fig, path) -> None:
+    fig.savefig(path, dpi=120)
+    plt.close(fig)

@@ -1,0 +1,127 @@
+"""The optimiser: verified against a grid of exact evaluations, random starts, gradients,
+custom objectives, the shipped designs and the command line's files and exit codes."""
+
+import itertools
+import json
+import pathlib
+
+import casadi as ca
+import numpy as np
+import pytest
+
+import mhdscram as ms
+from mhdscram import optimise as opt
+from mhdscram.cli import main
+from mhdscram.problem import load_problem
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+BASE = ROOT / "designs" / "thesis_base_case.yaml"
+
+
+@pytest.fixture(scope="module")
+def problem():
+    return load_problem(BASE)
+
+
+@pytest.fixture(scope="module")
+def solved(problem):
+    return opt.optimise(problem)
+
+
+def _feasible(result, problem):
+    """Every constraint of the problem (and the default choking limits) on an EngineResult."""
+    for c in problem.all_constraints():
+        value = getattr(result, c.name)
+        if (c.lower is not None and value < c.lower) or (c.upper is not None and value > c.upper):
+            return False
+    return True
+
+
+def test_thesis_base_case_solves_and_satisfies_everything_exactly(solved, problem):
+    assert solved.success and solved.status == "Solve_Succeeded"
+    assert solved.engine is not None and _feasible(solved.engine, problem)
+    assert solved.objective_exact == pytest.approx(solved.objective, rel=1e-3)
+    assert "max_temperature" in solved.active  # the field is limited by 3500 K
+
+
+def test_optimum_beats_every_feasible_grid_point(solved, problem):
+    """Exact model, choke_rule=False, over the design box: the optimum is at least as good."""
+    best = -np.inf
+    grid = itertools.product(np.linspace(0, 15, 4), np.linspace(0, 2.5, 6), np.linspace(1, 3, 4))
+    for angle, field, load in grid:
+        try:
+            r = ms.evaluate(12, magnetic_field=field, load_factor=load, generator_angle_deg=angle,
+                            choke_rule=False)
+        except ms.ModelLimitError:
+            continue
+        if _feasible(r, problem):
+            best = max(best, r.total_isp)
+    assert np.isfinite(best)
+    assert solved.objective_exact >= best - 1e-6
+
+
+def test_same_optimum_from_ten_random_starts(solved, problem):
+    rng = np.random.default_rng(2026)
+    found = []
+    for _ in range(10):
+        start = {v.name: rng.uniform(v.lower, v.upper) for v in problem.design_variables}
+        r = opt.optimise(problem.with_initial(start))
+        assert r.success, r.status
+        found.append([r.design[v.name] for v in problem.design_variables] + [r.objective])
+    spread = np.ptp(np.array(found), axis=0)
+    assert np.all(spread[:-1] < 1e-4) and spread[-1] < 1e-3  # deg, T, -, s
+
+
+def test_nlp_gradients_match_finite_differences(solved, problem):
+    items = list(problem.all_constraints())
+    key = opt._structure_key(problem, None, items, ms.EngineConfig(formulation="smooth"))
+    nlp = opt._SOLVERS[key]
+    x = ca.MX.sym("x", len(problem.design_variables))
+    p0 = [problem.fixed_design()[k] for k in ms.engine.DESIGN if k not in problem.variable_names]
+    outs = ca.vertcat(*[ca.vec(o) for o in nlp.probe(x, p0)])
+    jac = ca.Function("jacobian_ad", [x], [ca.jacobian(outs, x)])
+    value = ca.Function("value", [x], [outs])
+    x0 = np.array([5.0, 1.0, 2.0])  # angle, field, load factor (scales are 1)
+    analytic = np.array(jac(x0))
+    for i in range(3):
+        step = np.zeros(3)
+        step[i] = 1e-5
+        numeric = (np.array(value(x0 + step)) - np.array(value(x0 - step))).ravel() / 2e-5
+        scale = np.maximum(np.abs(numeric), 1e-3 * np.max(np.abs(numeric)))
+        assert np.max(np.abs(analytic[:, i] - numeric) / scale) < 1e-4
+
+
+def test_custom_python_objective_moves_the_optimum(solved, problem):
+    """Total Isp minus a magnet-mass penalty k B^2 must pick a smaller field."""
+    def penalised(outputs, design):
+        return outputs["total_isp"] - 150.0 * design["magnetic_field"] ** 2
+
+    r = opt.optimise(problem, objective=penalised)
+    assert r.success
+    assert r.design["magnetic_field"] < solved.design["magnetic_field"] - 0.1
+    assert r.objective == pytest.approx(
+        r.engine.total_isp - 150.0 * r.design["magnetic_field"] ** 2, rel=1e-3)
+
+
+def test_power_for_systems_meets_its_power(tmp_path):
+    r = opt.optimise(load_problem(ROOT / "designs" / "power_for_systems.yaml"))
+    assert r.success and r.engine.electric_power >= 1e6 * (1 - 1e-4)
+    assert "electric_power" in r.active
+
+
+def test_cli_writes_result_and_plot(tmp_path, capsys):
+    assert main(["optimise", "-o", str(tmp_path)]) == 0
+    data = json.loads((tmp_path / "result.json").read_text())
+    assert data["success"] and data["problem"] == "thesis-base-case-m12"
+    assert (tmp_path / "profile.png").stat().st_size > 10_000
+    out = capsys.readouterr().out
+    assert "exact model" in out and "active:" in out
+
+
+def test_infeasible_problem_exits_2_and_still_writes(tmp_path, capsys):
+    code = main(["optimise", str(ROOT / "designs" / "power_for_systems.yaml"), "-o",
+                 str(tmp_path), "--set", "constraints.electric_power.lower=1e9"])
+    assert code == 2
+    data = json.loads((tmp_path / "result.json").read_text())
+    assert not data["success"] and data["status"]
+    assert "IPOPT stopped" in capsys.readouterr().err
