@@ -13,10 +13,14 @@ from .config import EngineConfig
 from .engine import engine_function
 from .errors import InputError, MhdscramError, ModelLimitError
 from .geometry import Geometry
+from .optimisation import Constraint, OptimisationResult, optimise
+from .problem import Bound, DesignVariable, Problem, ProblemError, load_problem
 from .state import FlowState
 from .thermo import Mixture, PerfectGas, ThermoOptions, air
 
 __all__ = [
+    "Bound", "Constraint", "DesignVariable", "OptimisationResult", "Problem", "ProblemError",
+    "load_problem", "optimise",
     "EngineConfig", "EngineResult", "FlightCondition", "FlowState", "Geometry", "InletResult",
     "InputError", "MACH_RANGE", "MhdscramError", "Mixture", "ModelLimitError", "PerfectGas",
     "ThermoOptions", "air", "engine_function", "evaluate", "flight_condition", "inlet",

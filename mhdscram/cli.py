@@ -125,7 +125,7 @@ def cmd_optimise(args) -> int:
     """Optimise a design problem (default: the thesis base case) and write the result."""
     from pathlib import Path
 
-    from .optimise import optimise
+    from .optimisation import optimise
     from .plots import profile_figure, save
     from .problem import ProblemError
     from .report import optimisation_summary

@@ -3,14 +3,19 @@
 import pathlib
 import re
 
-README = pathlib.Path(__file__).resolve().parents[1] / "README.md"
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+README = ROOT / "README.md"
 
 
-def test_readme_python_blocks_run():
-    blocks = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
+@pytest.mark.parametrize("document", ["README.md", "docs/tutorial.md"])
+def test_python_blocks_run(document, monkeypatch):
+    monkeypatch.chdir(ROOT)  # the examples use paths relative to a clone
+    blocks = re.findall(r"```python\n(.*?)```", (ROOT / document).read_text(), flags=re.S)
     assert blocks
     for block in blocks:
-        exec(compile(block, "README.md", "exec"), {"__name__": "readme"})
+        exec(compile(block, document, "exec"), {"__name__": "docs"})
 
 
 def test_readme_names_the_set_up_commands_ci_runs():

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import mhdscram as ms
-from mhdscram import optimise as opt
+from mhdscram import optimisation as opt
 from mhdscram.cli import main
 from mhdscram.problem import load_problem
 

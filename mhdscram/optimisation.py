@@ -132,6 +132,7 @@ class _Nlp:
 
     solver: ca.Function
     probe: ca.Function
+    epigraph_start: ca.Function
     names: list
     kinds: list
     scales: list
@@ -164,13 +165,19 @@ def _build(problem: Problem, objective, items, config: EngineConfig) -> _Nlp:
     scales = [reference(name) if kind != "callable" else _magnitude(v)
               for (name, _, kind), v in zip(rows, start[1:])]
     sign = -1.0 if problem.sense == "maximize" else 1.0
-    g = ca.vertcat(*[r / s for (_, r, _), s in zip(rows, scales)]) if rows else ca.MX(0, 1)
-    solver = ca.nlpsol("design", "ipopt", {"x": x, "p": p, "f": sign * goal / goal_scale, "g": g}, {
+    # Epigraph form: minimise t subject to t >= sign * goal. The engine then appears only in
+    # g, so an IPOPT iteration costs one engine evaluation and one forward Jacobian, not two
+    # of each (the objective's gradient would be a separate reverse sweep).
+    t = ca.MX.sym("t")
+    g = ca.vertcat(t - sign * goal / goal_scale,
+                   *[r / s for (_, r, _), s in zip(rows, scales)])
+    solver = ca.nlpsol("design", "ipopt", {"x": ca.vertcat(x, t), "p": p, "f": t, "g": g}, {
         "ipopt.hessian_approximation": "limited-memory", "ipopt.print_level": 0,
         "ipopt.max_iter": problem.max_iter, "ipopt.tol": problem.tolerance, "ipopt.sb": "yes",
         "print_time": False})
-    return _Nlp(solver, probe, [n for n, _, _ in rows], [k for _, _, k in rows], scales,
-                [r.numel() for _, r, _ in rows])
+    epigraph_start = ca.Function("epigraph_start", [x, p], [sign * goal / goal_scale])
+    return _Nlp(solver, probe, epigraph_start, [n for n, _, _ in rows], [k for _, _, k in rows],
+                scales, [r.numel() for _, r, _ in rows])
 
 
 def _structure_key(problem: Problem, objective, items, config):
@@ -207,18 +214,20 @@ def optimise(problem: Problem, objective=None, constraints=(), *,
     built = time.perf_counter()
     variables = problem.design_variables
     p0 = [problem.fixed_design()[k] for k in DESIGN if k not in problem.variable_names]
-    lbg, ubg = [], []
+    lbg, ubg = [0.0], [np.inf]  # the epigraph row
     for b, n, s in zip(items, nlp.sizes, nlp.scales):
         lbg += [(-np.inf if b.lower is None else b.lower / s)] * n
         ubg += [(np.inf if b.upper is None else b.upper / s)] * n
+    x0 = [v.initial / v.reference for v in variables]
     with _quiet():
+        t0 = nlp.epigraph_start(x0, p0)
         solution = nlp.solver(
-            x0=[v.initial / v.reference for v in variables], p=p0,
-            lbx=[v.lower / v.reference for v in variables],
-            ubx=[v.upper / v.reference for v in variables], lbg=lbg, ubg=ubg)
+            x0=x0 + [float(t0)], p=p0,
+            lbx=[v.lower / v.reference for v in variables] + [-np.inf],
+            ubx=[v.upper / v.reference for v in variables] + [np.inf], lbg=lbg, ubg=ubg)
     solved = time.perf_counter()
     stats = nlp.solver.stats()
-    x_opt = np.array(solution["x"]).ravel()
+    x_opt = np.array(solution["x"]).ravel()[:-1]
     best = {v.name: float(x_opt[i] * v.reference) for i, v in enumerate(variables)}
     full = {**problem.fixed_design(), **best}
     with _quiet():
