@@ -109,13 +109,7 @@ def _problem(args):
 
 def cmd_check(args) -> int:
     """Validate a design problem file; report every problem as file:line: key.path: message."""
-    from .problem import ProblemError
-
-    try:
-        problem = _problem(args)
-    except ProblemError as error:
-        print("\n".join(error.lines()), file=sys.stderr)
-        return 1
+    problem = _problem(args)
     print(f"{args.file or BUILTIN_PROBLEM}: ok ({problem.name}: {problem.sense} "
           f"{problem.objective} over {', '.join(problem.variable_names)} at M{problem.mach:g})")
     return 0
@@ -127,14 +121,11 @@ def cmd_optimise(args) -> int:
 
     from .optimisation import optimise
     from .plots import profile_figure, save
-    from .problem import ProblemError
     from .report import optimisation_summary
 
-    try:
-        problem = _problem(args)
-    except ProblemError as error:
-        print("\n".join(error.lines()), file=sys.stderr)
-        return 1
+    problem = _problem(args)
+    print(f"optimising {problem.name} (the first solve of a problem builds its derivatives, "
+          "about 20 s)...", flush=True)
     result = optimise(problem)
     out = Path(args.output or Path("results") / problem.name)
     out.mkdir(parents=True, exist_ok=True)
@@ -207,9 +198,14 @@ def _parser() -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     """Run the command line; returns the process exit code."""
+    from .problem import ProblemError
+
     args = _parser().parse_args(argv)
     try:
         return args.run(args)
+    except ProblemError as error:  # one line per problem, each starting file:line:
+        print("\n".join(error.lines()), file=sys.stderr)
+        return 1
     except MhdscramError as error:
         print(f"mhdscram {args.command}: error: {error}", file=sys.stderr)
         return 1
