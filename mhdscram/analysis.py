@@ -15,6 +15,7 @@ from __future__ import annotations
 import contextlib
 import io
 import math
+import numbers
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
@@ -99,41 +100,60 @@ SCALARS = tuple(f for f in EngineResult.__dataclass_fields__
                              "forces", "profiles", "options"))
 
 
+DESIGN_RANGES = {
+    "magnetic_field": (0.0, 20.0, "T"),
+    "load_factor": (1.0, 100.0, "-"),
+    "conductivity": (0.0, 1.0e4, "S/m"),
+    "generator_angle_deg": (0.0, 45.0, "deg"),
+    "combustor_angle_deg": (0.0, 45.0, "deg"),
+}
+"""Physical range of each design input: (lowest, highest, unit); angles below the highest.
+The load factor eta = uB/E is at least 1 for a generator; the angle cap is the choke
+rule's ``EngineConfig.max_angle_deg``."""
+
+
+def range_issue(name, value):
+    """Why ``value`` is not a valid ``name`` (a design input or ``mach``), or None."""
+    if not isinstance(value, numbers.Real) or isinstance(value, bool) or not math.isfinite(value):
+        return f"must be a finite number, got {value!r}"
+    if name == "mach":
+        low, high, unit = MACH_RANGE[0], MACH_RANGE[1], ""
+    else:
+        low, high, unit = DESIGN_RANGES[name]
+    above = value >= high if name.endswith("_deg") else value > high
+    if value < low or above:
+        closing = ")" if name.endswith("_deg") else "]"
+        return (f"{value:g} {unit} is outside the range [{low:g}, {high:g}{closing} {unit}"
+                .replace("  ", " ").strip())
+    return None
+
+
 def _check_inputs(mach, design: dict, config: EngineConfig):
-    checks = [
-        ("mach", MACH_RANGE[0] <= mach <= MACH_RANGE[1],
-         f"flight Mach number must be in [{MACH_RANGE[0]:g}, {MACH_RANGE[1]:g}]"),
-        ("magnetic_field", design["magnetic_field"] >= 0.0, "must be >= 0 T"),
-        ("load_factor", design["load_factor"] >= 1.0,
-         "must be >= 1 (eta = uB/E; a generator has E < uB)"),
-        ("conductivity", design["conductivity"] >= 0.0, "must be >= 0 S/m"),
-    ]
+    for name, value in [("mach", mach)] + list(design.items()):
+        reason = range_issue(name, value)
+        if reason is not None:
+            raise InputError(name, reason)
     for name in ("generator_angle_deg", "combustor_angle_deg"):
-        checks.append((name, 0.0 <= design[name] < config.max_angle_deg,
-                       f"must be in [0, {config.max_angle_deg:g}) deg"))
-    for name, ok, reason in checks:
-        value = mach if name == "mach" else design[name]
-        if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
-            raise InputError(name, f"must be a finite number, got {value!r}")
-        if not ok:
-            raise InputError(name, f"{reason}, got {value:g}")
+        if design[name] >= config.max_angle_deg:
+            raise InputError(name, f"must be below config.max_angle_deg = {config.max_angle_deg:g}")
 
 
 def _call(function, design: dict) -> dict | None:
-    """Numeric call of the engine function; None if a solver inside failed.
+    """Numeric call of a packed engine function; None if a solver inside failed.
 
     CasADi reports a failed inner solve on its output streams; the failure is
     diagnosed and reported here instead, so those reports are captured.
     """
+    packed, names, offsets = function
     try:
         with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
-            raw = function.call({k: float(design[k]) for k in eng.DESIGN})
+            values = packed(*[float(design[k]) for k in eng.DESIGN]).full().ravel()
     except RuntimeError:
         return None
-    out = {k: np.array(v).ravel() for k, v in raw.items()}
-    if not all(np.all(np.isfinite(v)) for v in out.values()):
+    if not np.all(np.isfinite(values)):
         return None
-    return {k: (float(v[0]) if v.size == 1 else v) for k, v in out.items()}
+    return {name: (float(values[a]) if b - a == 1 else values[a:b])
+            for name, a, b in zip(names, offsets[:-1], offsets[1:])}
 
 
 def _first_bad(x, mach, temperature, limit):
@@ -230,7 +250,7 @@ def _solve_with_choke_rule(mach, design, config, function):
         if out is None:
             component, x, reason = _diagnose(mach, design, config, limits)
             if component not in ANGLE:
-                raise ModelLimitError(component, f"x = {x:.4f} m", reason)
+                raise ModelLimitError(component, f"x = {x:.4f} m from its entry", reason)
         else:
             for component in ("combustor", "generator"):
                 x = _choke_point(out, config, component, limits[component])
@@ -245,12 +265,12 @@ def _solve_with_choke_rule(mach, design, config, function):
             stalls[component] = stalls.get(component, 0) + 1
         if stalls[component] >= STALL_BUMPS:
             raise ModelLimitError(
-                component, f"x = {x:.4f} m",
+                component, f"x = {x:.4f} m from its entry",
                 f"{reason}; opening it to {design[ANGLE[component]]:g} deg no longer moves the "
                 "choke point downstream, so it cannot be unchoked")
         angle = design[ANGLE[component]] + config.choke_step_deg
         if angle >= config.max_angle_deg:
-            raise ModelLimitError(component, f"x = {x:.4f} m",
+            raise ModelLimitError(component, f"x = {x:.4f} m from its entry",
                                   f"{reason}; not unchoked below {config.max_angle_deg:g} deg")
         design = {**design, ANGLE[component]: round(angle, 10)}
 
@@ -275,7 +295,7 @@ def evaluate(mach, *, magnetic_field=0.5, load_factor=1.6, conductivity=100.0,
               "conductivity": conductivity, "generator_angle_deg": generator_angle_deg,
               "combustor_angle_deg": combustor_angle_deg}
     _check_inputs(mach, design, config)
-    function = eng.engine_function(float(mach), config)
+    function = eng.packed_engine_function(float(mach), config)
     if choke_rule:
         out, design = _solve_with_choke_rule(float(mach), design, config, function)
     else:
@@ -283,7 +303,7 @@ def evaluate(mach, *, magnetic_field=0.5, load_factor=1.6, conductivity=100.0,
         if out is None:
             component, x, reason = _diagnose(float(mach), design, config,
                                              {"combustor": 1.0, "generator": 1.0})
-            raise ModelLimitError(component, f"x = {x:.4f} m", reason)
+            raise ModelLimitError(component, f"x = {x:.4f} m from its entry", reason)
     _profile_checks(out, config)
     return _result(float(mach), design, mhd, out, config)
 

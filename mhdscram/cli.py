@@ -17,7 +17,7 @@ from .analysis import evaluate
 from .atmosphere import flight_condition
 from .components.inlet import inlet
 from .config import EngineConfig
-from .errors import MhdscramError
+from .errors import InputError, MhdscramError
 from .report import STATION_COLUMNS, engine_summary, table, validation_report
 from .state import FlowState
 from .thermo import PerfectGas, ThermoOptions, air
@@ -37,6 +37,11 @@ def _station(state: FlowState, **extra) -> dict:
 
 def cmd_inlet(args) -> int:
     """Freestream and both post-shock stations of the two-shock inlet (section 4.2)."""
+    from .analysis import range_issue
+
+    reason = range_issue("mach", args.mach)
+    if reason is not None:
+        raise InputError("mach", reason)
     flight = flight_condition(args.mach, _gas(args.gas))
     result = inlet(flight)
     stations = {
@@ -67,7 +72,8 @@ def cmd_evaluate(args) -> int:
     config = EngineConfig(enthalpy=args.enthalpy.replace("-", "_"))
     result = evaluate(args.mach, magnetic_field=args.magnetic_field,
                       load_factor=args.load_factor, conductivity=args.conductivity,
-                      generator_angle_deg=args.generator_angle_deg, mhd=not args.no_mhd,
+                      generator_angle_deg=args.generator_angle_deg,
+                      combustor_angle_deg=args.combustor_angle_deg, mhd=not args.no_mhd,
                       choke_rule=not args.no_choke_rule, config=config)
     if args.json:
         print(json.dumps(result.to_dict(), indent=2))
@@ -170,6 +176,8 @@ def _parser() -> argparse.ArgumentParser:
                    help="sigma [S/m] (default 100)")
     p.add_argument("--generator-angle-deg", type=float, default=0.0,
                    help="generator expansion angle [deg] (default 0)")
+    p.add_argument("--combustor-angle-deg", type=float, default=0.0,
+                   help="combustor expansion angle [deg] (default 0; the choke rule may open it)")
     p.add_argument("--no-mhd", action="store_true", help="switch the generator's field off")
     p.add_argument("--no-choke-rule", action="store_true",
                    help="march the geometry as given (no 0.2 deg choke bumps)")

@@ -15,6 +15,7 @@ import math
 from dataclasses import dataclass
 
 import casadi as ca
+import numpy as np
 
 from . import numerics as nx
 from .atmosphere import FlightCondition, flight_condition
@@ -194,8 +195,7 @@ def _profiles(path: Flowpath, config: EngineConfig) -> dict:
     for x, state in ((0.0, intake.freestream), (x_lip, intake.shock1),
                      (geo.inlet_length, intake.exit)):
         for name in PROFILE_FIELDS[1:]:
-            value = getattr(state, name)
-            rows[name].append(intake.capture_area if value is None else value)
+            rows[name].append(getattr(state, name))
         rows["x"].append(x)
     for duct, offset in zip(marched, offsets):
         states = duct.profile_states()
@@ -218,11 +218,26 @@ def engine_function(mach, config: EngineConfig = EngineConfig()) -> ca.Function:
         symbols = {name: ca.MX.sym(name) for name in DESIGN}
         named = outputs(flowpath(mach, symbols, config), config)
         names = list(named)
-        return ca.Function(f"engine_M{mach:g}", [symbols[k] for k in DESIGN],
+        label = f"{mach:g}".replace(".", "p").replace("-", "m")  # CasADi names: identifiers
+        return ca.Function(f"engine_M{label}", [symbols[k] for k in DESIGN],
                            [ca.MX(named[k]) if not isinstance(named[k], ca.MX) else named[k]
                             for k in names], list(DESIGN), names)
     return nx.cached_solver("engine", (float(mach), config), build)
 
 
+def packed_engine_function(mach, config: EngineConfig = EngineConfig()):
+    """(function, output names, offsets): the engine with every output stacked in one column,
+    so a numeric call converts one array instead of a hundred (cached like engine_function)."""
+    def build():
+        function = engine_function(mach, config)
+        inputs = function.mx_in()
+        stacked = ca.vertcat(*[ca.vec(o) for o in function.call(inputs)])
+        sizes = [function.size1_out(i) * function.size2_out(i) for i in range(function.n_out())]
+        return (ca.Function(f"{function.name()}_packed", inputs, [stacked]),
+                function.name_out(), np.cumsum([0] + sizes))
+    return nx.cached_solver("engine_packed", (float(mach), config), build)
+
+
 __all__ = ["BASE_CASE", "DESIGN", "FORCES", "Flowpath", "PROFILE_FIELDS", "STATIONS",
-           "engine_function", "flowpath", "hot_section", "inlet_for", "outputs"]
+           "engine_function", "flowpath", "hot_section", "inlet_for", "outputs",
+           "packed_engine_function"]

@@ -19,7 +19,7 @@ import contextlib
 import io
 import math
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from typing import Callable
 
 import casadi as ca
@@ -29,7 +29,7 @@ from .analysis import EngineResult, evaluate
 from .config import EngineConfig
 from .engine import DESIGN, engine_function
 from .errors import MhdscramError
-from .problem import PATH_CONSTRAINTS, Bound, Problem, resolve_callable
+from .problem import PATH_CONSTRAINTS, Bound, Problem, ProblemError, resolve_callable
 
 ACTIVE_TOLERANCE = 1e-4
 """A constraint or bound is active when within this fraction of its scale of the limit."""
@@ -102,7 +102,8 @@ def _constraint_rows(bound, outputs, design):
     if bound.name in PATH_CONSTRAINTS:
         rows = [ca.vec(outputs[r]) for r in PATH_CONSTRAINTS[bound.name]]
         return bound.name, ca.vertcat(*rows), "path"
-    return bound.name, ca.vec(_expression(bound.name, outputs, design)), "scalar"
+    kind = "callable" if ":" in bound.name else "scalar"
+    return bound.name, ca.vec(_expression(bound.name, outputs, design)), kind
 
 
 def _numbers(value) -> np.ndarray:
@@ -153,8 +154,14 @@ def _build(problem: Problem, objective, items, config: EngineConfig) -> _Nlp:
     design = {k: p[i] for i, k in enumerate(fixed_names)}
     design.update({v.name: x[i] * v.reference for i, v in enumerate(variables)})
     outputs = function.call({k: design[k] for k in DESIGN})
-    goal = _expression(objective if objective is not None else problem.objective, outputs, design)
-    rows = [_constraint_rows(b, outputs, design) for b in items]
+    try:
+        goal = _expression(objective if objective is not None else problem.objective, outputs,
+                           design)
+        rows = [_constraint_rows(b, outputs, design) for b in items]
+    except (TypeError, ValueError, KeyError, AttributeError, RuntimeError) as error:
+        raise ProblemError([(None, "objective/constraints",
+                             f"a Python objective or constraint failed on the engine's "
+                             f"outputs: {type(error).__name__}: {error}")]) from None
     probe = ca.Function("probe", [x, p], [goal] + [r for _, r, _ in rows])
     x0 = [v.initial / v.reference for v in variables]
     p0 = [problem.fixed_design()[k] for k in fixed_names]
@@ -189,7 +196,7 @@ def _structure_key(problem: Problem, objective, items, config):
 
 
 def optimise(problem: Problem, objective=None, constraints=(), *,
-             config: EngineConfig | None = None, print_level: int = 0) -> OptimisationResult:
+             config: EngineConfig | None = None) -> OptimisationResult:
     """Solve a design problem with IPOPT.
 
     Parameters
@@ -227,12 +234,14 @@ def optimise(problem: Problem, objective=None, constraints=(), *,
             ubx=[v.upper / v.reference for v in variables] + [np.inf], lbg=lbg, ubg=ubg)
     solved = time.perf_counter()
     stats = nlp.solver.stats()
-    x_opt = np.array(solution["x"]).ravel()[:-1]
+    lower = np.array([v.lower / v.reference for v in variables])
+    upper = np.array([v.upper / v.reference for v in variables])
+    x_opt = np.clip(np.array(solution["x"]).ravel()[:-1], lower, upper)  # IPOPT's 1e-8 slack
     best = {v.name: float(x_opt[i] * v.reference) for i, v in enumerate(variables)}
     full = {**problem.fixed_design(), **best}
     with _quiet():
         final = nlp.probe(x_opt, p0)
-    exact, exact_error = _recheck(problem, full)
+    exact, exact_error = _recheck(problem, full, config)
     constraint_report = [
         _constraint_report(b, name, kind, _numbers(v), exact, s)
         for b, name, kind, v, s in zip(items, nlp.names, nlp.kinds, final[1:], nlp.scales)]
@@ -259,11 +268,11 @@ def _quiet():
         yield
 
 
-def _recheck(problem: Problem, design: dict):
+def _recheck(problem: Problem, design: dict, config: EngineConfig):
     """The exact model (thesis switches, no choke bumps) at the optimum."""
     try:
         return evaluate(problem.mach, **{k: design[k] for k in DESIGN}, choke_rule=False,
-                        config=EngineConfig(enthalpy=problem.enthalpy)), None
+                        config=replace(config, formulation="exact")), None
     except MhdscramError as error:
         return None, str(error)
 

@@ -20,19 +20,14 @@ from typing import Callable
 
 import yaml
 
-from .analysis import MACH_RANGE, SCALARS
+from .analysis import SCALARS, range_issue
+from .config import EngineConfig
 from .engine import BASE_CASE, DESIGN
 from .errors import MhdscramError
 
 SCHEMA_VERSION = 1
+NAME = re.compile(r"[A-Za-z0-9_.-]+")
 
-DESIGN_RANGES = {  # physical range of each design input (inclusive, exclusive upper for angles)
-    "magnetic_field": (0.0, 20.0, "T"),
-    "load_factor": (1.0, 100.0, "-"),
-    "conductivity": (0.0, 1.0e4, "S/m"),
-    "generator_angle_deg": (0.0, 45.0, "deg"),
-    "combustor_angle_deg": (0.0, 45.0, "deg"),
-}
 DEFAULT_SCALES = {"magnetic_field": 1.0, "load_factor": 1.0, "conductivity": 100.0,
                   "generator_angle_deg": 1.0, "combustor_angle_deg": 1.0}
 
@@ -45,7 +40,8 @@ PATH_CONSTRAINTS = {
 }
 """Constraints on an extremum, applied at every marched station of the named rows."""
 
-DEFAULT_CONSTRAINTS = {"min_mach_combustor": 1.1, "min_mach_generator": 1.02}
+DEFAULT_CONSTRAINTS = {"min_mach_combustor": EngineConfig.combustor_min_mach,
+                       "min_mach_generator": EngineConfig.generator_min_mach}
 """Choking limits applied when a problem does not state its own (section 4.3-4.4)."""
 
 OUTPUTS = tuple(SCALARS)
@@ -180,21 +176,18 @@ def _number(value) -> bool:
 def _check_problem(p: Problem) -> list:
     """Semantic checks shared by code-built and file-loaded problems: (path, message)."""
     issues = []
-    if not isinstance(p.name, str) or not p.name:
-        issues.append(("name", "must be a non-empty string"))
-    if not _number(p.mach):
-        issues.append(("flight.mach", f"must be a number, got {p.mach!r}"))
-    elif not MACH_RANGE[0] <= p.mach <= MACH_RANGE[1]:
-        issues.append(("flight.mach", f"must be in [{MACH_RANGE[0]:g}, {MACH_RANGE[1]:g}] "
-                                      f"(the model's range), got {p.mach:g}"))
+    if not isinstance(p.name, str) or not NAME.fullmatch(p.name):
+        issues.append(("name", "must be letters, digits, '.', '_' or '-' (it names the "
+                               f"output folder), got {p.name!r}"))
+    reason = range_issue("mach", p.mach)
+    if reason is not None:
+        issues.append(("flight.mach", f"{reason} (the model's range)"))
     if p.enthalpy not in ("thesis", "thermally_perfect"):
         issues.append(("physics.enthalpy",
                        f"must be 'thesis' or 'thermally_perfect', got {p.enthalpy!r}"))
     if p.sense not in ("maximize", "minimize"):
         issues.append(("objective", f"must say 'maximize' or 'minimize', got {p.sense!r}"))
-    if not (_is_reference(p.objective) or p.objective in OUTPUTS):
-        issues.append((f"objective.{p.sense}", f"unknown output {p.objective!r}; "
-                                              f"choose one of {', '.join(OUTPUTS)} or module:function"))
+    issues += _name_issues(p.objective, f"objective.{p.sense}")
     if not p.design_variables:
         issues.append(("design_variables", "at least one design variable is needed"))
     seen = set()
@@ -219,9 +212,13 @@ def _check_problem(p: Problem) -> list:
             issues += _check_range(name, value, path)
     for c in p.constraints:
         path = f"constraints.{c.name}"
-        if not (_is_reference(c.name) or c.name in OUTPUTS):
-            issues.append((path, f"unknown output; choose one of {', '.join(OUTPUTS)} "
-                                 "or module:function"))
+        issues += _name_issues(c.name, path)
+        if c.name in PATH_CONSTRAINTS:
+            wrong = "lower" if c.name.startswith("max_") else "upper"
+            if getattr(c, wrong) is not None:
+                issues.append((f"{path}.{wrong}", f"{c.name} bounds every station's value "
+                                                  f"from {'above' if wrong == 'lower' else 'below'}; "
+                                                  f"a {wrong} bound does not apply"))
         if c.lower is None and c.upper is None:
             issues.append((path, "needs a lower or an upper bound"))
         for key in ("lower", "upper"):
@@ -238,11 +235,22 @@ def _check_problem(p: Problem) -> list:
 
 
 def _check_range(name, value, path) -> list:
-    low, high, unit = DESIGN_RANGES[name]
-    upper_ok = value < high if name.endswith("_deg") else value <= high
-    if value < low or not upper_ok:
-        return [(path, f"{value:g} {unit} is outside the physical range [{low:g}, {high:g}"
-                       f"{')' if name.endswith('_deg') else ']'} {unit}")]
+    reason = range_issue(name, value)
+    return [] if reason is None else [(path, reason.replace("outside the range",
+                                                             "outside the physical range"))]
+
+
+def _name_issues(name, path) -> list:
+    """An objective or constraint must be a known output or an importable module:function."""
+    if _is_reference(name):
+        try:
+            resolve_callable(name)
+        except ValueError as error:
+            return [(path, str(error))]
+        return []
+    if name not in OUTPUTS:
+        return [(path, f"unknown output {name!r}; choose one of {', '.join(OUTPUTS)} "
+                       "or module:function")]
     return []
 
 
@@ -286,35 +294,36 @@ _Loader.add_implicit_resolver(
     list("-+0123456789."))
 
 
-def _compose(node, path, lines):
-    """YAML node -> Python data, recording the line of every key path."""
-    lines[path] = node.start_mark.line + 1
+def _lines(node, path, lines):
+    """Record the line of every key path of a YAML node tree."""
+    lines.setdefault(path, node.start_mark.line + 1)
     if isinstance(node, yaml.MappingNode):
-        out = {}
         for key_node, value_node in node.value:
-            key = key_node.value
-            sub = f"{path}.{key}" if path else key
+            sub = f"{path}.{key_node.value}" if path else str(key_node.value)
             lines[sub] = key_node.start_mark.line + 1
-            out[key] = _compose(value_node, sub, lines)
-        return out
-    if isinstance(node, yaml.SequenceNode):
-        return [_compose(n, f"{path}[{i}]", lines) for i, n in enumerate(node.value)]
-    return yaml.safe_load(yaml.serialize(node))
+            _lines(value_node, sub, lines)
+    elif isinstance(node, yaml.SequenceNode):
+        for i, n in enumerate(node.value):
+            _lines(n, f"{path}[{i}]", lines)
 
 
 def parse(text: str, source: str = "<problem>") -> tuple[dict, dict]:
-    """YAML text -> (data, line of each key path); syntax errors become ProblemError."""
+    """YAML text -> (data, line of each key path); any YAML error becomes ProblemError."""
     try:
         node = yaml.compose(text, Loader=_Loader)
+        data = yaml.load(text, Loader=_Loader)  # noqa: S506 (a SafeLoader subclass)
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         line = mark.line + 1 if mark is not None else None
         raise ProblemError([(line, "(file)", f"not valid YAML: {getattr(error, 'problem', error)}")],
                            source) from None
-    lines: dict = {}
+    except TypeError as error:  # e.g. a list used as a mapping key
+        raise ProblemError([(None, "(file)", f"not a valid problem: {error}")], source) from None
     if node is None:
         raise ProblemError([(1, "(file)", "the file is empty")], source)
-    return _compose(node, "", lines), lines
+    lines: dict = {}
+    _lines(node, "", lines)
+    return data, lines
 
 
 def set_value(data: dict, assignment: str) -> dict:
@@ -322,7 +331,12 @@ def set_value(data: dict, assignment: str) -> dict:
     key, sep, raw = assignment.partition("=")
     if not sep or not key:
         raise ProblemError([(None, assignment, "expected key.path=value")], "--set")
-    value = yaml.load(raw, Loader=_Loader)  # noqa: S506 (a SafeLoader subclass)
+    try:
+        value = yaml.load(raw, Loader=_Loader)  # noqa: S506 (a SafeLoader subclass)
+    except yaml.YAMLError:
+        raise ProblemError([(None, key, f"value {raw!r} is not valid YAML")], "--set") from None
+    if not isinstance(data, dict):
+        raise ProblemError([(None, key, "the file is not a mapping of keys")], "--set")
     out = _deep_copy(data)
     node = out
     parts = key.split(".")
@@ -392,7 +406,7 @@ def _structure_issues(data) -> list:
 
 
 def _from_data(data: dict) -> Problem:
-    objective = data["objective"]
+    objective = data["objective"] or {}
     sense = "maximize" if "maximize" in objective else "minimize"
     physics = data.get("physics") or {}
     solver = data.get("solver") or {}
@@ -400,7 +414,7 @@ def _from_data(data: dict) -> Problem:
         name=data["name"], mach=data["flight"]["mach"],
         description=data.get("description", ""),
         design_variables=[DesignVariable(n, s["initial"], s["lower"], s["upper"], s.get("scale"))
-                          for n, s in data["design_variables"].items()],
+                          for n, s in (data["design_variables"] or {}).items()],
         objective=objective[sense], sense=sense, fixed=dict(data.get("fixed") or {}),
         constraints=[Bound(n, s.get("lower"), s.get("upper"))
                      for n, s in (data.get("constraints") or {}).items()],
@@ -417,25 +431,39 @@ def _line_for(path, lines):
 
 
 def problem_from_text(text: str, source: str = "<problem>", overrides=()) -> Problem:
-    """Parse, override (``key.path=value``) and validate a problem; raises ProblemError."""
+    """Parse, override (``key.path=value``) and validate a problem; raises ProblemError.
+
+    Every problem found is reported, sorted by line; those on values set with
+    ``--set`` carry no line.
+    """
     data, lines = parse(text, source)
+    overridden = set()
     for assignment in overrides:
         data = set_value(data, assignment)
+        overridden.add(assignment.partition("=")[0])
     issues = _structure_issues(data)
-    if not issues:
-        try:
-            return _from_data(data)
-        except ProblemError as error:
-            issues = [(path, message) for _, path, message in error.issues]
-    raise ProblemError([(_line_for(path, lines), path, message) for path, message in issues],
-                       source)
+    problem = None
+    try:
+        problem = _from_data(data)
+    except ProblemError as error:
+        issues += [(path, message) for _, path, message in error.issues]
+    except (KeyError, TypeError, AttributeError, ValueError):
+        pass  # the structure issues above already say what is missing or mistyped
+    if problem is not None and not issues:
+        return problem
+    unique = list(dict.fromkeys(issues))
+    located = [(None if any(path.startswith(o) for o in overridden) else _line_for(path, lines),
+                path, message) for path, message in unique]
+    raise ProblemError(sorted(located, key=lambda i: (i[0] is None, i[0] or 0)), source)
 
 
 def load_problem(path, overrides=()) -> Problem:
     """Read a design problem from a YAML file (see docs/yaml-schema.md)."""
     path = Path(path)
     try:
-        text = path.read_text()
+        text = path.read_text(encoding="utf-8")
     except OSError as error:
         raise ProblemError([(None, "(file)", f"cannot read: {error.strerror}")], str(path)) from None
+    except UnicodeDecodeError:
+        raise ProblemError([(None, "(file)", "is not UTF-8 text")], str(path)) from None
     return problem_from_text(text, str(path), overrides)

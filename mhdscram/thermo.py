@@ -28,7 +28,7 @@ floats, arrays or CasADi expressions.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Literal
 
 from . import numerics as nx
@@ -285,9 +285,6 @@ class Mixture(Gas):
     def __post_init__(self):
         if len(self.mole_fractions) != len(SPECIES):
             raise ValueError(f"need {len(SPECIES)} mole fractions {SPECIES}")
-
-    def with_mole_fractions(self, mole_fractions) -> "Mixture":
-        return replace(self, mole_fractions=tuple(mole_fractions))
 
     @classmethod
     def from_specific_moles(cls, moles, options: ThermoOptions = ThermoOptions()) -> "Mixture":

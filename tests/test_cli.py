@@ -24,11 +24,11 @@ def test_inlet_json_is_plain_data(capsys):
     assert set(data["stations"]) == {"freestream", "inlet_shock1", "inlet_exit"}
 
 
-def test_model_limit_is_one_line_on_stderr_and_exit_1(capsys):
-    assert main(["inlet", "--mach", "1.6"]) == 1
-    err = capsys.readouterr().err
-    assert err.startswith("mhdscram inlet: error: inlet") and "detaches" in err
-    assert "Traceback" not in err
+def test_out_of_range_mach_is_one_line_on_stderr_and_exit_1(capsys):
+    for mach in ("1.6", "40"):
+        assert main(["inlet", "--mach", mach]) == 1
+        err = capsys.readouterr().err
+        assert err.startswith("mhdscram inlet: error: mach:") and "Traceback" not in err
 
 
 def test_bad_argument_exits_non_zero_with_usage(capsys):
@@ -83,3 +83,8 @@ def test_validate_one_table(capsys):
 def test_validate_unknown_table(capsys):
     assert main(["validate", "--table", "9.9"]) == 1
     assert "unknown table" in capsys.readouterr().err
+
+
+def test_fractional_mach_evaluates(capsys):
+    assert main(["evaluate", "--mach", "9.3", "--magnetic-field", "1.7", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["mach"] == 9.3

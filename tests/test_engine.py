@@ -135,9 +135,16 @@ def test_bad_inputs_name_the_field(kw, field):
     assert info.value.field == field
 
 
-def test_mach_outside_the_model_range():
+def test_mach_outside_the_model_range_and_wrong_types():
     with pytest.raises(ms.InputError, match="mach"):
         ms.evaluate(3.0)
+    with pytest.raises(ms.InputError, match="mach: must be a finite number"):
+        ms.evaluate("8")
+    with pytest.raises(ms.InputError, match="magnetic_field"):
+        ms.evaluate(8, magnetic_field=None)
+    with pytest.raises(ms.InputError, match="magnetic_field"):
+        ms.evaluate(8, magnetic_field=1e6)
+    assert ms.evaluate(np.float64(8.0), load_factor=np.int64(2)).load_factor == 2
 
 
 def test_result_is_plain_finite_data(base8):

@@ -125,3 +125,19 @@ def test_infeasible_problem_exits_2_and_still_writes(tmp_path, capsys):
     data = json.loads((tmp_path / "result.json").read_text())
     assert not data["success"] and data["status"]
     assert "IPOPT stopped" in capsys.readouterr().err
+
+
+def test_python_constraint_referenced_from_yaml():
+    """A module:function constraint: solved, reported, and its bound met (J/kg of air)."""
+    problem = load_problem(BASE, overrides=[
+        "constraints.max_temperature.upper=3400"])
+    reference = "mhdscram.objectives:delivered_power_per_air_flow"
+    from mhdscram.problem import Bound
+
+    problem = ms.Problem(**{**problem.__dict__,
+                            "constraints": problem.constraints + (Bound(reference, lower=3.0e4),)})
+    r = opt.optimise(problem)
+    assert r.success
+    report = {c["name"]: c for c in r.constraints}[reference]
+    assert report["kind"] == "callable" and report["value"] >= 3.0e4 * (1 - 1e-6)
+    assert r.engine.electric_power / r.engine.air_flow >= 3.0e4 * (1 - 1e-4)

@@ -46,7 +46,7 @@ def test_the_issue_example_loads():
     (("physics: {enthalpy: thesis}", "physics: {enthalpy: thesis, colour: red}"), 4,
      "p.yaml:4: physics.colour: unknown key"),
     (("name: t", "name: t\nbogus: 1"), 3, "p.yaml:3: bogus: unknown key"),
-    (("{mach: 12}", "{mach: twelve}"), 3, "p.yaml:3: flight.mach: must be a number"),
+    (("{mach: 12}", "{mach: twelve}"), 3, "p.yaml:3: flight.mach: must be a finite number"),
     (("lower: 0.0, upper: 15.0", "lower: 15.0, upper: 0.0"), 7,
      "p.yaml:7: design_variables.generator_angle_deg: lower 15 exceeds upper 0"),
     (("initial: 1.6", "initial: 3.6"), 9,
@@ -55,7 +55,7 @@ def test_the_issue_example_loads():
      "p.yaml:5: fixed.conductivity: -5 S/m is outside the physical range"),
     (("lower: 1.0, upper: 3.0", "lower: 0.5, upper: 3.0"), 9,
      "p.yaml:9: design_variables.load_factor.lower: 0.5 - is outside the physical range"),
-    (("{mach: 12}", "{mach: 2}"), 3, "p.yaml:3: flight.mach: must be in [5, 20]"),
+    (("{mach: 12}", "{mach: 2}"), 3, "p.yaml:3: flight.mach: 2 is outside the range [5, 20]"),
     (("maximize: total_isp", "maximize: happiness"), 10,
      "p.yaml:10: objective.maximize: unknown output 'happiness'"),
     (("electric_power: {lower: 1.0e5}", "electric_power: {lower: 2.0, upper: 1.0}"), 14,
@@ -122,4 +122,34 @@ def test_optimise_bad_file_exits_1(tmp_path, capsys):
     assert main(["optimise", str(tmp_path / "missing.yaml")]) == 1
     assert "cannot read" in capsys.readouterr().err
     assert main(["optimise", "--set", "flight.mach=3"]) == 1
-    assert "flight.mach: must be in" in capsys.readouterr().err
+    assert "flight.mach: 3 is outside the range" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("schema_version: 1\nname: a\nflight: {mach: 12}\ndesign_variables:\n"
+     "objective: {maximize: isp}\n", "design_variables: at least one design variable"),
+    (GOOD.replace("name: t", "name: !custom t"), "not valid YAML"),
+    (GOOD.replace("name: t", "name: ../../etc"), "p.yaml:2: name: must be letters"),
+    (GOOD.replace("maximize: total_isp", "maximize: nosuchmodule:f"),
+     "objective.maximize: cannot import module 'nosuchmodule'"),
+    (GOOD.replace("maximize: total_isp", "maximize: mhdscram.objectives:nofunc"),
+     "has no function 'nofunc'"),
+    (GOOD.replace("max_temperature: {upper: 3500.0}", "max_temperature: {lower: 3000.0}"),
+     "constraints.max_temperature.lower: max_temperature bounds every station's value"),
+    (GOOD.replace("name: t", "name: t\nbogus: 1").replace("{mach: 12}", "{mach: 99}"),
+     "flight.mach: 99 is outside the range"),
+])
+def test_more_bad_problems(text, expected):
+    lines = _issues(text)
+    assert any(expected in line for line in lines), lines
+
+
+def test_unreadable_and_odd_files(tmp_path):
+    binary = tmp_path / "b.yaml"
+    binary.write_bytes(b"\xff\xfe\x00")
+    with pytest.raises(ProblemError, match="not UTF-8"):
+        load_problem(binary)
+    listing = tmp_path / "l.yaml"
+    listing.write_text("- a\n")
+    with pytest.raises(ProblemError, match="not a mapping"):
+        load_problem(listing, overrides=["x.y=1"])

@@ -59,7 +59,7 @@ def oblique_shock(upstream: FlowState, theta):
     M1, g1 = upstream.mach, upstream.gamma
     if nx.fails(gd.shock_attached(M1, theta, g1)):
         raise ModelLimitError("inlet", f"shock at M = {np.round(M1, 3)}",
-                              f"a {np.degrees(theta)} deg turn detaches the shock")
+                              f"a {float(np.degrees(theta)):.3g} deg turn detaches the shock")
     beta0 = gd.oblique_shock_angle(M1, theta, g1)
     t0 = gd.normal_shock_temperature_ratio(M1 * nx.sin(beta0), g1)
     beta, t_ratio = nx.cached_solver("oblique_shock", gas.key(), lambda: _build_shock_solver(gas))(
