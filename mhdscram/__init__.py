@@ -16,11 +16,16 @@ from .geometry import Geometry
 from .optimisation import Constraint, OptimisationResult, optimise
 from .problem import Bound, DesignVariable, Problem, ProblemError, load_problem
 from .state import FlowState
+from .front import FrontResult, trade_off_front
+from .multipoint import MultiPointProblem, MultiPointResult, load_multipoint, optimise_multipoint
+from .sweep import Sweep, SweepResult, load_sweep, run_sweep
 from .thermo import Mixture, PerfectGas, ThermoOptions, air
 
 __all__ = [
     "Bound", "Constraint", "DesignVariable", "OptimisationResult", "Problem", "ProblemError",
-    "load_problem", "optimise",
+    "load_problem", "optimise", "Sweep", "SweepResult", "load_sweep", "run_sweep",
+    "FrontResult", "MultiPointProblem", "MultiPointResult", "load_multipoint",
+    "optimise_multipoint", "trade_off_front",
     "EngineConfig", "EngineResult", "FlightCondition", "FlowState", "Geometry", "InletResult",
     "InputError", "MACH_RANGE", "MhdscramError", "Mixture", "ModelLimitError", "PerfectGas",
     "ThermoOptions", "air", "engine_function", "evaluate", "flight_condition", "inlet",

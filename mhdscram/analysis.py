@@ -102,7 +102,7 @@ SCALARS = tuple(f for f in EngineResult.__dataclass_fields__
 
 DESIGN_RANGES = {
     "magnetic_field": (0.0, 20.0, "T"),
-    "load_factor": (1.0, 100.0, "-"),
+    "load_factor": (1.0, 100.0, ""),
     "conductivity": (0.0, 1.0e4, "S/m"),
     "generator_angle_deg": (0.0, 45.0, "deg"),
     "combustor_angle_deg": (0.0, 45.0, "deg"),
@@ -123,8 +123,8 @@ def range_issue(name, value):
     above = value >= high if name.endswith("_deg") else value > high
     if value < low or above:
         closing = ")" if name.endswith("_deg") else "]"
-        return (f"{value:g} {unit} is outside the range [{low:g}, {high:g}{closing} {unit}"
-                .replace("  ", " ").strip())
+        unit = f" {unit}" if unit else ""
+        return f"{value:g}{unit} is outside the range [{low:g}, {high:g}{closing}{unit}"
     return None
 
 

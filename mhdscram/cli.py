@@ -153,6 +153,34 @@ def cmd_optimise(args) -> int:
     return 0
 
 
+def cmd_sweep(args) -> int:
+    """Run a sweep file (evaluations or optimisations); CSV and JSON, resumable, parallel."""
+    from .sweep import main_sweep
+
+    return main_sweep(args.file, args.output, args.jobs, args.scheduler)
+
+
+def cmd_figures(args) -> int:
+    """Reproduce the thesis' figures 5.1-5.14 (and a delivered-power companion set) as PNG."""
+    from .figures import main_figures
+
+    return main_figures(args.output, args.jobs)
+
+
+def cmd_multipoint(args) -> int:
+    """Optimise one generator geometry over a Mach schedule (a multi-point design file)."""
+    from .multipoint import main_multipoint
+
+    return main_multipoint(args.file, args.output, args.set)
+
+
+def cmd_front(args) -> int:
+    """Trade-off front of Isp against delivered electric power at one Mach number."""
+    from .front import main_front
+
+    return main_front(args.mach, args.output, args.points)
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="mhdscram",
@@ -197,6 +225,33 @@ def _parser() -> argparse.ArgumentParser:
         if name == "optimise":
             p.add_argument("-o", "--output", help="output folder (default results/NAME)")
         p.set_defaults(run=fn)
+
+    p = sub.add_parser("sweep", help=cmd_sweep.__doc__, description=cmd_sweep.__doc__)
+    p.add_argument("file", help="YAML sweep file (docs/studies.md)")
+    p.add_argument("-o", "--output", help="output folder (default results/NAME)")
+    p.add_argument("--jobs", type=int, default=1, help="local worker processes (default 1)")
+    p.add_argument("--scheduler", help="Dask scheduler address tcp://HOST:PORT "
+                                       "(pip install mhdscram[distributed])")
+    p.set_defaults(run=cmd_sweep)
+
+    p = sub.add_parser("figures", help=cmd_figures.__doc__, description=cmd_figures.__doc__)
+    p.add_argument("-o", "--output", help="output folder (default results/thesis-figures)")
+    p.add_argument("--jobs", type=int, default=1, help="local worker processes (default 1)")
+    p.set_defaults(run=cmd_figures)
+
+    p = sub.add_parser("multipoint", help=cmd_multipoint.__doc__,
+                       description=cmd_multipoint.__doc__)
+    p.add_argument("file", help="YAML multi-point design file (docs/multipoint-and-fronts.md)")
+    p.add_argument("-o", "--output", help="output folder (default results/NAME)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a value (repeatable)")
+    p.set_defaults(run=cmd_multipoint)
+
+    p = sub.add_parser("front", help=cmd_front.__doc__, description=cmd_front.__doc__)
+    p.add_argument("--mach", type=float, required=True, help="flight Mach number M0")
+    p.add_argument("-n", "--points", type=int, default=9, help="points on the front (default 9)")
+    p.add_argument("-o", "--output", help="output folder (default results/front-M...)")
+    p.set_defaults(run=cmd_front)
 
     p = sub.add_parser("validate", help=cmd_validate.__doc__, description=cmd_validate.__doc__)
     p.add_argument("--table", help="one table: 4.3 ... 4.13, or 5 (headline results)")

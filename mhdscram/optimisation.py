@@ -33,6 +33,9 @@ from .problem import PATH_CONSTRAINTS, Bound, Problem, ProblemError, resolve_cal
 
 ACTIVE_TOLERANCE = 1e-4
 """A constraint or bound is active when within this fraction of its scale of the limit."""
+EXACT_TOLERANCE = 1e-3
+"""The exact model satisfies a bound when within this fraction of its scale (1 K for
+temperatures): the smooth model's softened kinks move a limited optimum by up to ~0.4 K."""
 
 
 @dataclass(frozen=True)
@@ -85,7 +88,7 @@ class OptimisationResult:
         return data
 
 
-def _expression(item, outputs, design):
+def expression(item, outputs, design):
     """An objective or constraint as an MX expression: output name, reference or callable."""
     if callable(item):
         return item(outputs, design)
@@ -98,15 +101,16 @@ def _constraint_rows(bound, outputs, design):
     """(name, vector expression, scale, kind) of a constraint."""
     if isinstance(bound, Constraint):
         return bound.name or getattr(bound.function, "__name__", "constraint"), ca.vec(
-            _expression(bound.function, outputs, design)), "callable"
+            expression(bound.function, outputs, design)), "callable"
     if bound.name in PATH_CONSTRAINTS:
         rows = [ca.vec(outputs[r]) for r in PATH_CONSTRAINTS[bound.name]]
         return bound.name, ca.vertcat(*rows), "path"
     kind = "callable" if ":" in bound.name else "scalar"
-    return bound.name, ca.vec(_expression(bound.name, outputs, design)), kind
+    return bound.name, ca.vec(expression(bound.name, outputs, design)), kind
 
 
-def _numbers(value) -> np.ndarray:
+def as_array(value) -> np.ndarray:
+    """A DM, array or scalar as a flat float array."""
     return np.asarray(value.full() if isinstance(value, ca.DM) else value, dtype=float).ravel()
 
 
@@ -120,9 +124,9 @@ def reference(name: str) -> float:
     return next((size for word, size in REFERENCES if word in name), 1.0)
 
 
-def _magnitude(value) -> float:
+def magnitude(value) -> float:
     """Order of magnitude (a power of ten) of a callable's value, its reference size."""
-    numbers = np.abs(_numbers(value))
+    numbers = np.abs(as_array(value))
     largest = float(np.max(numbers)) if numbers.size else 0.0
     return 10.0 ** math.floor(math.log10(largest)) if math.isfinite(largest) and largest > 0 else 1.0
 
@@ -155,7 +159,7 @@ def _build(problem: Problem, objective, items, config: EngineConfig) -> _Nlp:
     design.update({v.name: x[i] * v.reference for i, v in enumerate(variables)})
     outputs = function.call({k: design[k] for k in DESIGN})
     try:
-        goal = _expression(objective if objective is not None else problem.objective, outputs,
+        goal = expression(objective if objective is not None else problem.objective, outputs,
                            design)
         rows = [_constraint_rows(b, outputs, design) for b in items]
     except (TypeError, ValueError, KeyError, AttributeError, RuntimeError) as error:
@@ -165,11 +169,11 @@ def _build(problem: Problem, objective, items, config: EngineConfig) -> _Nlp:
     probe = ca.Function("probe", [x, p], [goal] + [r for _, r, _ in rows])
     x0 = [v.initial / v.reference for v in variables]
     p0 = [problem.fixed_design()[k] for k in fixed_names]
-    with _quiet():
+    with quiet():
         start = probe(x0, p0)
     named_goal = objective is None and ":" not in problem.objective
-    goal_scale = reference(problem.objective) if named_goal else _magnitude(start[0])
-    scales = [reference(name) if kind != "callable" else _magnitude(v)
+    goal_scale = reference(problem.objective) if named_goal else magnitude(start[0])
+    scales = [reference(name) if kind != "callable" else magnitude(v)
               for (name, _, kind), v in zip(rows, start[1:])]
     sign = -1.0 if problem.sense == "maximize" else 1.0
     # Epigraph form: minimise t subject to t >= sign * goal. The engine then appears only in
@@ -226,7 +230,7 @@ def optimise(problem: Problem, objective=None, constraints=(), *,
         lbg += [(-np.inf if b.lower is None else b.lower / s)] * n
         ubg += [(np.inf if b.upper is None else b.upper / s)] * n
     x0 = [v.initial / v.reference for v in variables]
-    with _quiet():
+    with quiet():
         t0 = nlp.epigraph_start(x0, p0)
         solution = nlp.solver(
             x0=x0 + [float(t0)], p=p0,
@@ -239,11 +243,12 @@ def optimise(problem: Problem, objective=None, constraints=(), *,
     x_opt = np.clip(np.array(solution["x"]).ravel()[:-1], lower, upper)  # IPOPT's 1e-8 slack
     best = {v.name: float(x_opt[i] * v.reference) for i, v in enumerate(variables)}
     full = {**problem.fixed_design(), **best}
-    with _quiet():
+    with quiet():
         final = nlp.probe(x_opt, p0)
-    exact, exact_error = _recheck(problem, full, config)
-    constraint_report = [
-        _constraint_report(b, name, kind, _numbers(v), exact, s)
+    exact, exact_error = recheck(problem.mach, full, config)
+    constraints_out = [
+        constraint_report(name, kind, getattr(b, "lower", None), getattr(b, "upper", None),
+                          as_array(v), exact, s)
         for b, name, kind, v, s in zip(items, nlp.names, nlp.kinds, final[1:], nlp.scales)]
     objective_exact = None
     if exact is not None and objective is None and ":" not in problem.objective:
@@ -252,9 +257,9 @@ def optimise(problem: Problem, objective=None, constraints=(), *,
         problem=problem.name, success=bool(stats["success"]), status=stats["return_status"],
         design=full, objective_name=(problem.objective if objective is None
                                      else getattr(objective, "__name__", "custom")),
-        sense=problem.sense, objective=float(_numbers(final[0])[0]),
-        objective_exact=objective_exact, constraints=constraint_report,
-        variables=[_variable_report(v, best[v.name]) for v in variables],
+        sense=problem.sense, objective=float(as_array(final[0])[0]),
+        objective_exact=objective_exact, constraints=constraints_out,
+        variables=[variable_report(v, best[v.name]) for v in variables],
         iterations=int(stats["iter_count"]),
         timings={"build": built - start, "solve": solved - built,
                  "recheck": time.perf_counter() - solved},
@@ -262,48 +267,52 @@ def optimise(problem: Problem, objective=None, constraints=(), *,
 
 
 @contextlib.contextmanager
-def _quiet():
+def quiet():
     """Keep CasADi's reports of failed trial evaluations off the user's terminal."""
     with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
         yield
 
 
-def _recheck(problem: Problem, design: dict, config: EngineConfig):
-    """The exact model (thesis switches, no choke bumps) at the optimum."""
+def recheck(mach, design: dict, config: EngineConfig):
+    """(EngineResult or None, error or None): the exact model (thesis switches, no choke
+    bumps) at an optimum found with the smooth one."""
     try:
-        return evaluate(problem.mach, **{k: design[k] for k in DESIGN}, choke_rule=False,
+        return evaluate(mach, **{k: design[k] for k in DESIGN}, choke_rule=False,
                         config=replace(config, formulation="exact")), None
     except MhdscramError as error:
         return None, str(error)
 
 
-def _extremum(bound, values):
-    if bound.lower is not None and bound.upper is None:
+def extremum(lower, upper, values):
+    """The value a bound constrains: the smallest for a lower bound, the largest for an upper."""
+    if lower is not None and upper is None:
         return float(np.min(values))
-    if bound.upper is not None and bound.lower is None:
+    if upper is not None and lower is None:
         return float(np.max(values))
     return float(values[0]) if values.size == 1 else float(np.min(values))
 
 
-def _constraint_report(bound, name, kind, values, exact, scale):
-    value = _extremum(bound, values)
+def constraint_report(name, kind, lower, upper, values, exact, scale):
+    """A constraint's value (smooth model), exact value, bounds and activity, as plain data."""
+    value = extremum(lower, upper, values)
     exact_value = None
-    if exact is not None and kind in ("path", "scalar") and isinstance(bound, Bound):
-        exact_value = float(getattr(exact, bound.name))
+    if exact is not None and kind in ("path", "scalar"):
+        exact_value = float(getattr(exact, name))
     active = any(limit is not None and abs(value - limit) <= ACTIVE_TOLERANCE * scale
-                 for limit in (bound.lower, bound.upper))
+                 for limit in (lower, upper))
     satisfied = None if exact_value is None else bool(
-        (bound.lower is None or exact_value >= bound.lower - ACTIVE_TOLERANCE * scale)
-        and (bound.upper is None or exact_value <= bound.upper + ACTIVE_TOLERANCE * scale))
+        (lower is None or exact_value >= lower - EXACT_TOLERANCE * scale)
+        and (upper is None or exact_value <= upper + EXACT_TOLERANCE * scale))
     return {"name": name, "kind": kind, "value": value, "value_exact": exact_value,
-            "lower": bound.lower, "upper": bound.upper, "active": bool(active),
+            "lower": lower, "upper": upper, "active": bool(active),
             "satisfied_exact": satisfied}
 
 
-def _variable_report(v, value):
+def variable_report(v, value, label=None):
+    """A design variable's optimum, bounds and the bound it sits on (if any)."""
     span = max(v.upper - v.lower, 1e-12)
     at = ("lower" if abs(value - v.lower) <= ACTIVE_TOLERANCE * span else
           "upper" if abs(value - v.upper) <= ACTIVE_TOLERANCE * span else None)
-    return {"name": v.name, "value": value, "lower": v.lower, "upper": v.upper,
-            "initial": v.initial, "at_bound": at}
-
+    report = {"name": v.name, "value": value, "lower": v.lower, "upper": v.upper,
+              "initial": v.initial, "at_bound": at}
+    return report if label is None else {**report, "label": label}

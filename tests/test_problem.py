@@ -54,7 +54,7 @@ def test_the_issue_example_loads():
     (("conductivity: 100.0", "conductivity: -5.0"), 5,
      "p.yaml:5: fixed.conductivity: -5 S/m is outside the physical range"),
     (("lower: 1.0, upper: 3.0", "lower: 0.5, upper: 3.0"), 9,
-     "p.yaml:9: design_variables.load_factor.lower: 0.5 - is outside the physical range"),
+     "p.yaml:9: design_variables.load_factor.lower: 0.5 is outside the physical range"),
     (("{mach: 12}", "{mach: 2}"), 3, "p.yaml:3: flight.mach: 2 is outside the range [5, 20]"),
     (("maximize: total_isp", "maximize: happiness"), 10,
      "p.yaml:10: objective.maximize: unknown output 'happiness'"),
@@ -98,10 +98,15 @@ def test_set_overrides():
     assert p.mach == 10 and p.design_variables[1].upper == 2.0
 
 
-def test_builtin_problem_is_the_shipped_file():
+def test_builtin_problem_and_figure_sweeps_are_the_shipped_files():
     shipped = (ROOT / "designs" / "thesis_base_case.yaml").read_text()
     builtin = (ROOT / "mhdscram" / "data" / "thesis_base_case.yaml").read_text()
     assert shipped == builtin
+    sweeps = sorted((ROOT / "designs" / "thesis_figures").glob("*.yaml"))
+    assert sweeps
+    for path in sweeps:
+        copy = ROOT / "mhdscram" / "data" / "thesis_figures" / path.name
+        assert copy.read_text() == path.read_text(), path.name
 
 
 @pytest.mark.parametrize("name", ["thesis_base_case", "power_for_systems", "magnet_mass"])

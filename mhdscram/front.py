@@ -1,0 +1,264 @@
+"""Trade-off fronts: the engine's own specific impulse against the electric power delivered.
+
+At one flight Mach number, the front of Isp (eq. 5.2, thrust per fuel weight flow,
+the MHD power not counted) against the power the generator delivers to its load
+(``electric_power``, -mdot sum dq_EM) is traced by the epsilon-constraint method:
+
+1. maximise ``electric_power`` over the design box (same constraints): P_max;
+2. for eps from 0 up to ``fraction`` x P_max, maximise ``isp`` subject to
+   ``electric_power >= eps``, each solve started from its neighbour's optimum
+   (``Problem.with_initial``). Every point is the same NLP structure, so it is built
+   once and only the constraint's bound changes (optimisation.py caches it);
+3. re-check each optimum with the exact model (the reported figures), and place the
+   thesis' base case (``evaluate(mach)``: B 0.5 T, eta 1.6, sigma 100 S/m, theta_M 0)
+   against the front; by default the front also gets a point at the base case's power,
+   which the base case cannot beat.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import sys
+import time
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+
+from .analysis import evaluate
+from .engine import BASE_CASE
+from .errors import MhdscramError
+from .optimisation import optimise
+from .problem import Bound, DesignVariable, Problem
+
+ISP = "isp"
+POWER = "electric_power"
+
+
+def front_problem(mach: float, *, enthalpy: str = "thesis") -> Problem:
+    """The default design box at ``mach``: the thesis base case problem's variables
+    (generator angle 0-15 deg, B 0-2.5 T, eta 1-3; sigma 100 S/m), choking limits and
+    3500 K, objective isp."""
+    return Problem(
+        name=f"front-m{mach:g}", mach=float(mach), enthalpy=enthalpy,
+        design_variables=(DesignVariable("generator_angle_deg", 0.0, 0.0, 15.0),
+                          DesignVariable("magnetic_field", 0.5, 0.0, 2.5),
+                          DesignVariable("load_factor", 1.6, 1.0, 3.0)),
+        objective=ISP, sense="maximize", fixed={"conductivity": 100.0},
+        constraints=(Bound("max_temperature", upper=3500.0),))
+
+
+@dataclass(frozen=True)
+class FrontPoint:
+    """One optimum of the sweep: the bound ``epsilon`` [W] on the power, the exact-model
+    ``isp`` [s] and ``electric_power`` [W] at the optimum (None if the exact model
+    rejects it), their smooth-model values, the ``design`` and IPOPT's ``success``."""
+
+    epsilon: float
+    isp: float | None
+    electric_power: float | None
+    isp_smooth: float
+    electric_power_smooth: float
+    design: dict
+    success: bool
+    status: str
+    iterations: int
+
+
+@dataclass(frozen=True)
+class FrontResult:
+    """The front (``points``, by rising epsilon), the largest power the box allows
+    (``max_power``, exact model, and its ``max_power_design``), the thesis base case
+    (``base_case``: isp, electric_power, design) and ``timings`` [s]."""
+
+    mach: float
+    problem: str
+    points: list
+    max_power: float
+    max_power_design: dict
+    base_case: dict | None
+    timings: dict
+    variables: tuple = field(default=())
+
+    @property
+    def success(self) -> bool:
+        return all(p.success and p.isp is not None for p in self.points)
+
+    def isp_at(self, power: float) -> float:
+        """The front's Isp at a delivered power [W] (linear between points)."""
+        pts = [(p.electric_power, p.isp) for p in self.points if p.isp is not None]
+        pts.sort()
+        return float(np.interp(power, [a for a, _ in pts], [b for _, b in pts]))
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    def write_csv(self, path) -> None:
+        """One row per front point: epsilon, exact and smooth figures, design, success."""
+        names = list(self.variables) or sorted(self.points[0].design) if self.points else []
+        with open(path, "w", newline="") as handle:
+            writer = csv.writer(handle)
+            writer.writerow(["epsilon_W", "isp_s", "electric_power_W", "isp_smooth_s",
+                             "electric_power_smooth_W", *names, "success", "status"])
+            for p in self.points:
+                writer.writerow([f"{p.epsilon:.6g}", _fmt(p.isp), _fmt(p.electric_power),
+                                 f"{p.isp_smooth:.8g}", f"{p.electric_power_smooth:.8g}",
+                                 *[f"{p.design[n]:.8g}" for n in names], p.success, p.status])
+
+    def plot(self, path=None, ax=None):
+        """Isp against delivered power, the base case marked; saved to ``path`` if given.
+        Returns the Figure."""
+        from .plots import plt, save
+
+        fig = None
+        if ax is None:
+            fig, ax = plt.subplots(figsize=(7.0, 4.8), constrained_layout=True)
+        pts = [p for p in self.points if p.isp is not None]
+        power = np.array([p.electric_power for p in pts]) / 1e6
+        isp = np.array([p.isp for p in pts])
+        ok = np.array([p.success for p in pts], dtype=bool)
+        ax.plot(power, isp, "-", color="C0", lw=1.6, label="front (max Isp at each power)")
+        ax.plot(power[ok], isp[ok], "o", color="C0", ms=4)
+        if (~ok).any():
+            ax.plot(power[~ok], isp[~ok], "x", color="C3", ms=6, label="IPOPT not converged")
+        if self.base_case is not None:
+            b = self.base_case
+            ax.plot(b["electric_power"] / 1e6, b["isp"], "*", color="C1", ms=13,
+                    label="thesis base case (B 0.5 T, eta 1.6, theta_M "
+                          f"{b['design']['generator_angle_deg']:g} deg)")
+        if isp.size and isp.min() < 0:
+            ax.axhline(0.0, color="0.4", lw=0.8, ls=":", label="zero net thrust")
+        ax.set_xlabel("electric power delivered to the load [MW]")
+        ax.set_ylabel("specific impulse Isp (eq. 5.2) [s]")
+        ax.set_title(f"M0 = {self.mach:g}: Isp against delivered power "
+                     f"(max {self.max_power / 1e6:.3g} MW)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="lower left")
+        fig = fig or ax.figure
+        if path is not None:
+            save(fig, path)
+        return fig
+
+
+def _fmt(value):
+    return "" if value is None else f"{value:.8g}"
+
+
+def _exact(problem: Problem, design: dict):
+    from .engine import DESIGN
+
+    try:
+        r = evaluate(problem.mach, **{k: design[k] for k in DESIGN}, choke_rule=False,
+                     config=_exact_config(problem))
+        return r.isp, r.electric_power
+    except MhdscramError:
+        return None, None
+
+
+def _exact_config(problem):
+    from .config import EngineConfig
+
+    return EngineConfig(enthalpy=problem.enthalpy)
+
+
+def _with_power_bound(problem: Problem, eps: float) -> Problem:
+    others = tuple(c for c in problem.constraints if c.name != POWER)
+    return replace(problem, objective=ISP, sense="maximize",
+                   constraints=others + (Bound(POWER, lower=float(eps)),))
+
+
+def trade_off_front(problem_or_mach, n_points: int = 9, *, fraction: float = 0.98,
+                    include_base_case: bool = True) -> FrontResult:
+    """The Isp / delivered-power front at one Mach number.
+
+    Parameters
+    ----------
+    problem_or_mach : a flight Mach number (the box of :func:`front_problem`) or a
+        :class:`~mhdscram.problem.Problem` whose variables, fixed inputs and constraints
+        are used (its objective and any bound on ``electric_power`` are replaced)
+    n_points : number of epsilon values, evenly spaced from 0 to ``fraction`` x P_max
+    fraction : how close to the largest power the sweep goes (at P_max itself the
+        feasible set is a single point)
+    include_base_case : evaluate the thesis base case and add a front point at its power
+    """
+    begin = time.perf_counter()
+    problem = (problem_or_mach if isinstance(problem_or_mach, Problem)
+               else front_problem(float(problem_or_mach)))
+    base = replace(problem, constraints=tuple(c for c in problem.constraints if c.name != POWER))
+    strongest = optimise(replace(base, objective=POWER, sense="maximize"))
+    p_max = strongest.objective
+    exact_max = strongest.engine.electric_power if strongest.engine is not None else p_max
+    t_max = time.perf_counter()
+    base_case = None
+    epsilons = list(np.linspace(0.0, fraction * p_max, max(int(n_points), 2)))
+    if include_base_case:
+        r = evaluate(problem.mach, config=_exact_config(problem), **{
+            k: BASE_CASE[k] for k in ("magnetic_field", "load_factor", "conductivity",
+                                      "generator_angle_deg", "combustor_angle_deg")})
+        base_case = {"isp": r.isp, "electric_power": r.electric_power,
+                     "total_isp": r.total_isp, "design": {
+                         "magnetic_field": r.magnetic_field, "load_factor": r.load_factor,
+                         "conductivity": r.conductivity,
+                         "generator_angle_deg": r.generator_angle_deg,
+                         "combustor_angle_deg": r.combustor_angle_deg}}
+        if 0.0 < r.electric_power < fraction * p_max:
+            epsilons.append(float(r.electric_power))
+    epsilons.sort()
+    points, start = [], None
+    for eps in epsilons:
+        front = _with_power_bound(problem, eps)
+        result = optimise(front if start is None else front.with_initial(start))
+        if not result.success:  # restart from the strongest design: feasible for every eps
+            retry = optimise(front.with_initial(strongest.design))
+            result = retry if retry.success else result
+        isp, power = _exact(problem, result.design)
+        smooth_power = next(c["value"] for c in result.constraints if c["name"] == POWER)
+        points.append(FrontPoint(float(eps), isp, power, result.objective, smooth_power,
+                                 dict(result.design), result.success, result.status,
+                                 result.iterations))
+        if result.success:
+            start = result.design
+    return FrontResult(mach=float(problem.mach), problem=problem.name, points=points,
+                       max_power=float(exact_max), max_power_design=dict(strongest.design),
+                       base_case=base_case,
+                       timings={"max_power": t_max - begin, "sweep": time.perf_counter() - t_max},
+                       variables=problem.variable_names)
+
+
+def main_front(mach, output=None, n_points: int = 9) -> int:
+    """Trace the front at ``mach`` and write ``OUTPUT/front.csv``, ``front.png`` and
+    ``front.json``. Exit code 0 every point solved, 1 bad input, 2 a point not solved."""
+    try:
+        problem = front_problem(float(mach))
+    except MhdscramError as error:
+        print(f"mhdscram front: error: {error}", file=sys.stderr)
+        return 1
+    print(f"tracing the Isp / electric power front at M{mach:g} ({n_points} points; the first "
+          "solve builds the derivatives, about 20 s)...", flush=True)
+    result = trade_off_front(problem, n_points)
+    out = Path(output or Path("results") / f"front-m{mach:g}")
+    out.mkdir(parents=True, exist_ok=True)
+    result.write_csv(out / "front.csv")
+    result.plot(out / "front.png")
+    (out / "front.json").write_text(json.dumps(result.to_dict(), indent=2))
+    print(f"{'eps [MW]':>10} {'P [MW]':>10} {'Isp [s]':>10} " + " ".join(
+        f"{n:>20}" for n in result.variables) + "  solved")
+    for p in result.points:
+        print(f"{p.epsilon / 1e6:>10.4f} "
+              + (f"{p.electric_power / 1e6:>10.4f} {p.isp:>10.2f} " if p.isp is not None
+                 else f"{'-':>10} {'-':>10} ")
+              + " ".join(f"{p.design[n]:>20.5g}" for n in result.variables) + f"  {p.success}")
+    if result.base_case is not None:
+        b = result.base_case
+        print(f"thesis base case: P = {b['electric_power'] / 1e6:.4f} MW, Isp = {b['isp']:.2f} s; "
+              f"the front at that power: {result.isp_at(b['electric_power']):.2f} s")
+    print(f"largest power the box allows: {result.max_power / 1e6:.4f} MW")
+    print(f"wrote {out / 'front.csv'}, {out / 'front.png'} and {out / 'front.json'}")
+    if not result.success:
+        print("mhdscram front: some points were not solved (see front.csv)", file=sys.stderr)
+        return 2
+    return 0
+
+
+__all__ = ["FrontPoint", "FrontResult", "front_problem", "main_front", "trade_off_front"]

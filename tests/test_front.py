@@ -1,0 +1,72 @@
+"""The Isp / delivered-power front at M12: monotone, each point meeting its bound in the
+exact model, the thesis base case on or below it, CSV and PNG written."""
+
+import csv
+
+import numpy as np
+import pytest
+
+import mhdscram as ms
+from mhdscram.front import front_problem, main_front, trade_off_front
+
+MACH = 12.0
+
+
+@pytest.fixture(scope="module")
+def front():
+    return trade_off_front(MACH, n_points=6)
+
+
+def test_every_point_solved_and_the_sweep_spans_the_box(front):
+    assert front.success and len(front.points) == 7  # 6 + the base case's power
+    eps = [p.epsilon for p in front.points]
+    assert eps[0] == 0.0 and eps == sorted(eps)
+    assert eps[-1] == pytest.approx(0.98 * front.max_power, rel=1e-3)
+    assert front.max_power > 10 * front.base_case["electric_power"]
+
+
+def test_isp_never_rises_as_power_rises(front):
+    power = np.array([p.electric_power for p in front.points])
+    isp = np.array([p.isp for p in front.points])
+    assert np.all(np.diff(power) >= -1e-6 * front.max_power)
+    assert np.all(np.diff(isp) <= 1e-3)  # s
+    assert isp[0] - isp[-1] > 500.0
+
+
+def test_each_point_meets_its_bound_in_the_exact_model(front):
+    problem = front_problem(MACH)
+    for p in front.points:
+        r = ms.evaluate(MACH, **{k: p.design[k] for k in ms.engine.DESIGN}, choke_rule=False)
+        assert r.electric_power == pytest.approx(p.electric_power, rel=1e-12)
+        assert r.electric_power >= p.epsilon * (1 - 1e-4) - 1.0  # W; smooth/exact gap
+        assert r.min_mach_combustor >= 1.1 - 1e-3 and r.min_mach_generator >= 1.02 - 1e-3
+        assert r.max_temperature <= 3500.0 + 1.0
+        for v in problem.design_variables:
+            assert v.lower - 1e-9 <= p.design[v.name] <= v.upper + 1e-9
+
+
+def test_thesis_base_case_cannot_beat_the_front(front):
+    base = ms.evaluate(MACH)  # B 0.5 T, eta 1.6, sigma 100 S/m, theta_M 0
+    assert base.isp == pytest.approx(front.base_case["isp"])
+    at_base = next(p for p in front.points if p.epsilon == base.electric_power)
+    assert at_base.isp >= base.isp
+    assert front.isp_at(base.electric_power) >= base.isp - 1e-6
+    for p in front.points:  # nothing on the front is dominated by the base case
+        assert not (p.electric_power <= base.electric_power and p.isp < base.isp - 1e-6
+                    and p.epsilon >= base.electric_power)
+
+
+def test_csv_png_and_exit_code(front, tmp_path, capsys):
+    front.write_csv(tmp_path / "f.csv")
+    rows = list(csv.DictReader(open(tmp_path / "f.csv")))
+    assert len(rows) == len(front.points)
+    assert {"epsilon_W", "isp_s", "electric_power_W", "magnetic_field", "success"} <= set(rows[0])
+    fig = front.plot(tmp_path / "f.png")
+    ax = fig.axes[0]
+    assert "[MW]" in ax.get_xlabel() and "[s]" in ax.get_ylabel()
+    assert (tmp_path / "f.png").stat().st_size > 10_000
+    assert main_front(MACH, tmp_path / "cli", n_points=3) == 0  # cached NLPs: seconds
+    assert (tmp_path / "cli" / "front.png").stat().st_size > 10_000
+    assert len(list(csv.DictReader(open(tmp_path / "cli" / "front.csv")))) == 4
+    assert "thesis base case" in capsys.readouterr().out
+    assert main_front(30.0, tmp_path / "bad") == 1
