@@ -36,14 +36,14 @@ from typing import Callable
 import casadi as ca
 import numpy as np
 
-from .analysis import MACH_RANGE, EngineResult, evaluate
+from .analysis import MACH_RANGE, EngineResult
 from .config import EngineConfig
-from .engine import BASE_CASE, DESIGN, engine_function
-from .errors import MhdscramError
-from .optimisation import (constraint_report, expression, magnitude,
-                           quiet, recheck, reference, variable_report)
-from .problem import (DEFAULT_CONSTRAINTS, OUTPUTS, PATH_CONSTRAINTS, SCHEMA_VERSION, Bound,
-                      DesignVariable, Problem, ProblemError, parse, resolve_callable, set_value)
+from .engine import DESIGN, engine_function
+from .optimisation import (constraint_report, expression, magnitude, quiet, recheck, reference,
+                           variable_report)
+from .problem import (OUTPUTS, PATH_CONSTRAINTS, SCHEMA_VERSION, Bound, DesignVariable, Problem,
+                      ProblemError, fixed_design, header_issues, line_for, parse, set_value,
+                      with_default_constraints)
 
 DEFAULT_SHARED = (DesignVariable("generator_angle_deg", 0.0, 0.0, 15.0),)
 """The generator angle, one value for the whole schedule (the thesis' box)."""
@@ -123,14 +123,11 @@ class MultiPointProblem:
 
     def all_constraints(self) -> tuple:
         """The stated constraints plus the default choking limits not stated."""
-        named = {c.name for c in self.constraints}
-        return self.constraints + tuple(Bound(n, lower=v) for n, v in DEFAULT_CONSTRAINTS.items()
-                                        if n not in named)
+        return with_default_constraints(self.constraints)
 
     def fixed_design(self) -> dict:
         """Every design input not optimised: stated fixed values, else the thesis' base case."""
-        return {k: float(self.fixed.get(k, BASE_CASE[k])) for k in DESIGN
-                if k not in self.variable_names}
+        return fixed_design(self.fixed, self.variable_names)
 
     def point_problem(self, i: int, name: str | None = None) -> Problem:
         """The single-point problem at ``machs[i]``: the same variables (shared ones too),
@@ -607,25 +604,9 @@ BOUND_KEYS = {"lower", "upper"}
 
 
 def _structure_issues(data) -> list:
-    if not isinstance(data, dict):
+    issues = header_issues(data, TOP_KEYS, REQUIRED, SECTION_KEYS)
+    if issues is None:
         return [("(file)", "a multi-point problem is a mapping of keys")]
-    issues = [(k, f"unknown key; allowed: {', '.join(sorted(TOP_KEYS))}")
-              for k in data if k not in TOP_KEYS]
-    issues += [(k, "is required") for k in REQUIRED if k not in data]
-    if "schema_version" in data and data["schema_version"] != SCHEMA_VERSION:
-        issues.append(("schema_version", f"must be {SCHEMA_VERSION}, got "
-                                         f"{data['schema_version']!r}"))
-    for key in ("name", "description"):
-        if key in data and not isinstance(data[key], str):
-            issues.append((key, f"must be a string, got {data[key]!r}"))
-    for section, allowed in SECTION_KEYS.items():
-        if section not in data:
-            continue
-        if not isinstance(data[section], dict):
-            issues.append((section, "must be a mapping"))
-            continue
-        issues += [(f"{section}.{k}", f"unknown key; allowed: {', '.join(sorted(allowed))}")
-                   for k in data[section] if k not in allowed]
     flight = data.get("flight")
     if isinstance(flight, dict):
         if "machs" not in flight:
@@ -689,14 +670,6 @@ def _from_data(data: dict) -> MultiPointProblem:
         max_iter=solver.get("max_iter", 300), tolerance=solver.get("tolerance", 1e-6))
 
 
-def _line_for(path, lines):
-    while path:
-        if path in lines:
-            return lines[path]
-        path = path.rpartition(".")[0] if "." in path else path.rpartition("[")[0]
-    return None
-
-
 def multipoint_from_text(text: str, source: str = "<multipoint>", overrides=()
                          ) -> MultiPointProblem:
     """Parse, override (``key.path=value``) and validate; raises ProblemError."""
@@ -709,7 +682,7 @@ def multipoint_from_text(text: str, source: str = "<multipoint>", overrides=()
             return _from_data(data)
         except ProblemError as error:
             issues = [(path, message) for _, path, message in error.issues]
-    raise ProblemError([(_line_for(path, lines), path, message) for path, message in issues],
+    raise ProblemError([(line_for(path, lines), path, message) for path, message in issues],
                        source)
 
 

@@ -118,14 +118,11 @@ class Problem:
 
     def all_constraints(self) -> tuple:
         """The stated constraints plus the default choking limits not stated."""
-        named = {c.name for c in self.constraints}
-        return self.constraints + tuple(Bound(n, lower=v) for n, v in DEFAULT_CONSTRAINTS.items()
-                                        if n not in named)
+        return with_default_constraints(self.constraints)
 
     def fixed_design(self) -> dict:
         """Every design input not optimised: stated fixed values, else the thesis' base case."""
-        return {k: float(self.fixed.get(k, BASE_CASE[k])) for k in DESIGN
-                if k not in self.variable_names}
+        return fixed_design(self.fixed, self.variable_names)
 
     def with_initial(self, values: dict) -> "Problem":
         """The same problem started from ``values`` (name -> initial value)."""
@@ -150,6 +147,18 @@ class Problem:
                                         if getattr(c, k) is not None} for c in self.constraints}
         data["solver"] = {"max_iter": self.max_iter, "tolerance": self.tolerance}
         return data
+
+
+def with_default_constraints(constraints) -> tuple:
+    """``constraints`` plus the default choking limits they do not state."""
+    named = {c.name for c in constraints}
+    return tuple(constraints) + tuple(Bound(n, lower=v) for n, v in DEFAULT_CONSTRAINTS.items()
+                                      if n not in named)
+
+
+def fixed_design(fixed: dict, variable_names) -> dict:
+    """Every design input not optimised: its stated fixed value, else the thesis' base case."""
+    return {k: float(fixed.get(k, BASE_CASE[k])) for k in DESIGN if k not in variable_names}
 
 
 def resolve_callable(reference: str) -> Callable:
@@ -356,20 +365,22 @@ def _deep_copy(data):
     return data
 
 
-def _structure_issues(data) -> list:
-    """Unknown keys, missing keys and wrong types of the raw data: (path, message)."""
+def header_issues(data, top_keys, required, section_keys) -> list | None:
+    """Checks every mhdscram YAML file shares: a mapping, known top-level keys, required
+    keys, the schema version, string name/description, known keys in each section.
+    Returns the (path, message) issues, or None when ``data`` is not even a mapping."""
     if not isinstance(data, dict):
-        return [("(file)", "a design problem is a mapping of keys")]
-    issues = [(k, f"unknown key; allowed: {', '.join(sorted(TOP_KEYS))}")
-              for k in data if k not in TOP_KEYS]
-    issues += [(k, "is required") for k in REQUIRED if k not in data]
+        return None
+    issues = [(k, f"unknown key; allowed: {', '.join(sorted(top_keys))}")
+              for k in data if k not in top_keys]
+    issues += [(k, "is required") for k in required if k not in data]
     if "schema_version" in data and data["schema_version"] != SCHEMA_VERSION:
         issues.append(("schema_version", f"must be {SCHEMA_VERSION}, got "
                                          f"{data['schema_version']!r}"))
     for key in ("name", "description"):
         if key in data and not isinstance(data[key], str):
             issues.append((key, f"must be a string, got {data[key]!r}"))
-    for section, allowed in SECTION_KEYS.items():
+    for section, allowed in section_keys.items():
         if section not in data:
             continue
         if not isinstance(data[section], dict):
@@ -377,6 +388,14 @@ def _structure_issues(data) -> list:
             continue
         issues += [(f"{section}.{k}", f"unknown key; allowed: {', '.join(sorted(allowed))}")
                    for k in data[section] if k not in allowed]
+    return issues
+
+
+def _structure_issues(data) -> list:
+    """Unknown keys, missing keys and wrong types of the raw data: (path, message)."""
+    issues = header_issues(data, TOP_KEYS, REQUIRED, SECTION_KEYS)
+    if issues is None:
+        return [("(file)", "a design problem is a mapping of keys")]
     if isinstance(data.get("flight"), dict) and "mach" not in data["flight"]:
         issues.append(("flight.mach", "is required"))
     objective = data.get("objective")
@@ -422,11 +441,12 @@ def _from_data(data: dict) -> Problem:
         max_iter=solver.get("max_iter", 200), tolerance=solver.get("tolerance", 1e-6))
 
 
-def _line_for(path, lines):
+def line_for(path, lines):
+    """The line of a key path, or of its nearest parent that has one."""
     while path:
         if path in lines:
             return lines[path]
-        path = path.rpartition(".")[0]
+        path = path.rpartition(".")[0] if "." in path else path.rpartition("[")[0]
     return None
 
 
@@ -452,7 +472,7 @@ def problem_from_text(text: str, source: str = "<problem>", overrides=()) -> Pro
     if problem is not None and not issues:
         return problem
     unique = list(dict.fromkeys(issues))
-    located = [(None if any(path.startswith(o) for o in overridden) else _line_for(path, lines),
+    located = [(None if any(path.startswith(o) for o in overridden) else line_for(path, lines),
                 path, message) for path, message in unique]
     raise ProblemError(sorted(located, key=lambda i: (i[0] is None, i[0] or 0)), source)
 

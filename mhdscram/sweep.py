@@ -51,7 +51,8 @@ from .analysis import SCALARS, evaluate
 from .config import EngineConfig
 from .engine import DESIGN
 from .errors import MhdscramError
-from .problem import Problem, ProblemError, load_problem, parse, problem_from_text
+from .problem import (Problem, ProblemError, header_issues, line_for, load_problem, parse,
+                      problem_from_text)
 
 SCHEMA_VERSION = 1
 MODES = ("evaluate", "optimise")
@@ -344,26 +345,10 @@ def _describe(point: dict) -> str:
 
 # --- YAML -----------------------------------------------------------------------------
 
-def _line_for(path, lines):
-    while path:
-        if path in lines:
-            return lines[path]
-        path = path.rpartition(".")[0]
-    return lines.get("")
-
-
 def _structure_issues(data) -> list:
-    if not isinstance(data, dict):
+    issues = header_issues(data, TOP_KEYS, REQUIRED, {})
+    if issues is None:
         return [("(file)", "a sweep is a mapping of keys")]
-    issues = [(k, f"unknown key; allowed: {', '.join(sorted(TOP_KEYS))}")
-              for k in data if k not in TOP_KEYS]
-    issues += [(k, "is required") for k in REQUIRED if k not in data]
-    if "schema_version" in data and data["schema_version"] != SCHEMA_VERSION:
-        issues.append(("schema_version", f"must be {SCHEMA_VERSION}, got "
-                                         f"{data['schema_version']!r}"))
-    for key in ("name", "description"):
-        if key in data and not isinstance(data[key], str):
-            issues.append((key, f"must be a string, got {data[key]!r}"))
     if "parameters" in data and not isinstance(data["parameters"], dict):
         issues.append(("parameters", "must be a mapping of names to lists or {start, stop, num}"))
     if data.get("mode") == "evaluate" and "base" in data and not isinstance(data["base"], dict):
@@ -401,7 +386,7 @@ def sweep_from_text(text: str, source: str = "<sweep>", directory: Path | None =
                 issues += [(path, message) for _, path, message in error.issues]
         if not issues:
             return sweep
-    located = [(_line_for(path, lines), path, message) for path, message in issues]
+    located = [(line_for(path, lines), path, message) for path, message in issues]
     located.sort(key=lambda issue: (issue[0] is None, issue[0] or 0))
     raise ProblemError(located, source)
 

@@ -59,12 +59,12 @@ def fuel_enthalpy(fuel: Fuel, T, options: ThermoOptions):
 def _build(options: ThermoOptions, fuel: Fuel):
     def residual(z, p):
         velocity = z[0] * p[0]
-        impulse, mass_flow, area, enthalpy, air_flow, fuel_flow = p[1], p[2], p[3], p[4], p[5], p[6]
+        impulse, mass_flow, enthalpy, air_flow, fuel_flow = p[1], p[2], p[3], p[4], p[5]
         gas = mixed_gas(air_flow, fuel_flow, options)
         T = (impulse - mass_flow * velocity) * velocity / (mass_flow * gas.R)
         return (gas.h(T) + 0.5 * velocity**2 - enthalpy) / enthalpy
 
-    return nx.ImplicitSolver("mixing", residual, nx=1, np_=7)
+    return nx.ImplicitSolver("mixing", residual, nx=1, np_=6)
 
 
 def mix(air: FlowState, *, air_area, air_flow, fuel_total_temperature,
@@ -79,7 +79,7 @@ def mix(air: FlowState, *, air_area, air_flow, fuel_total_temperature,
     enthalpy = (air_flow * (air.gas.h(air.temperature) + 0.5 * air.velocity**2)
                 + fuel_flow * (fuel_enthalpy(fuel, T_f, options) + 0.5 * u_f**2)) / mass_flow
     solve = nx.cached_solver("mixing", (options, fuel), lambda: _build(options, fuel))
-    (z,) = solve([1.0], [air.velocity, impulse, mass_flow, area, enthalpy, air_flow, fuel_flow])
+    (z,) = solve([1.0], [air.velocity, impulse, mass_flow, enthalpy, air_flow, fuel_flow])
     u = z * air.velocity
     gas = mixed_gas(air_flow, fuel_flow, options)
     T = (impulse - mass_flow * u) * u / (mass_flow * gas.R)
