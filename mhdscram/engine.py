@@ -48,7 +48,9 @@ INJECTION_GUESS = 500.0
 PRE_ITERATIONS = 2
 """Plain fixed-point passes before the balance's Newton solve: the cascade is a strong
 contraction (|dT_fB/dT_f| < 0.2 over M8-M16), so two passes put Newton within a step
-of the root and halve the cost of an evaluation (benchmarks/bench_evaluate.py)."""
+of the root and halve the cost of an evaluation (benchmarks/bench_evaluate.py). Newton
+then stops at a residual of 1e-6 K or a step of 1e-4 K (the thesis stops at 1e-3
+relative), two iterations in practice."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -99,7 +101,7 @@ def _balance_solver(flight, intake, config: EngineConfig) -> nx.ImplicitSolver:
         return x[0] - cooling.injection_temperature / 1000.0
 
     return nx.ImplicitSolver("thermal_balance", residual, nx=1, np_=len(DESIGN),
-                             tolerance=1e-12, symbol=ca.MX)
+                             tolerance=1e-9, step_tolerance=1e-7, symbol=ca.MX)
 
 
 def inlet_for(mach, config: EngineConfig):

@@ -196,19 +196,23 @@ class ImplicitSolver:
         Kind of symbols the residual is written in: SX (expanded, fast) for
         closed-form residuals, MX for residuals that call other Functions
         (marches, nested solvers).
+    step_tolerance : float, optional
+        Also stop when a Newton step is smaller than this (saves the last
+        iteration's Jacobian when the residual is expensive).
     """
 
     def __init__(self, name: str, residual: Callable, nx: int, np_: int,
-                 tolerance: float = 1e-13, max_iter: int = 50, symbol=ca.SX):
+                 tolerance: float = 1e-13, max_iter: int = 50, symbol=ca.SX,
+                 step_tolerance: float | None = None):
         x = symbol.sym("x", nx)
         p = symbol.sym("p", np_)
         g = ca.Function(f"{name}_residual", [x, p], [residual(x, p)])
         self.name = name
         self.nx = nx
-        self.function = ca.rootfinder(
-            name, "newton", g,
-            {"abstol": tolerance, "max_iter": max_iter, "error_on_fail": True},
-        )
+        options = {"abstol": tolerance, "max_iter": max_iter, "error_on_fail": True}
+        if step_tolerance is not None:  # also stop once a Newton step is this small
+            options["abstolStep"] = step_tolerance
+        self.function = ca.rootfinder(name, "newton", g, options)
 
     def __call__(self, x0, p):
         """Solve from the guess ``x0`` (length nx) at parameters ``p`` (length np_)."""
