@@ -88,3 +88,19 @@ def test_validate_unknown_table(capsys):
 def test_fractional_mach_evaluates(capsys):
     assert main(["evaluate", "--mach", "9.3", "--magnetic-field", "1.7", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["mach"] == 9.3
+
+
+def test_sweep_command_writes_points(tmp_path, capsys):
+    sweep = tmp_path / "tiny.yaml"
+    sweep.write_text("schema_version: 1\nname: tiny\nmode: evaluate\nbase: {mach: 10}\n"
+                     "parameters:\n  magnetic_field: [0.5, 1.0]\ncombine: grid\n")
+    assert main(["sweep", str(sweep), "-o", str(tmp_path / "out")]) == 0
+    rows = (tmp_path / "out" / "points.csv").read_text().strip().splitlines()
+    assert len(rows) == 3 and "isp" in rows[0]
+
+
+def test_study_commands_reject_bad_input(tmp_path, capsys):
+    assert main(["front", "--mach", "30", "-o", str(tmp_path)]) == 1
+    assert main(["multipoint", str(tmp_path / "missing.yaml")]) == 1
+    assert main(["sweep", str(tmp_path / "missing.yaml")]) == 1
+    assert "Traceback" not in capsys.readouterr().err
