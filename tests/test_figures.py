@@ -41,10 +41,14 @@ def test_figure_sweeps_all_succeed(sweeps):
         assert result.computed == 0  # the second run reuses every finished point
 
 
-def test_main_figures_reuses_the_sweeps(figures, capsys):
+def test_figures_command_reuses_the_sweeps(figures, capsys):
+    """``mhdscram figures -o DIR`` (the command line) on the folder of the first run."""
+    from mhdscram.cli import main
+
     out, _, _ = figures
-    assert main_figures(out, progress=False) == 0
+    assert main(["figures", "-o", str(out)]) == 0
     assert "wrote 26 figures" in capsys.readouterr().out
+    assert main_figures(out, progress=False) == 0
 
 
 def _curve(result, x, y, **where):
