@@ -39,8 +39,8 @@ import numpy as np
 from .analysis import MACH_RANGE, EngineResult
 from .config import EngineConfig
 from .engine import DESIGN, engine_function
-from .optimisation import (constraint_report, expression, magnitude, quiet, recheck, reference,
-                           variable_report)
+from .optimisation import (constraint_report, expression, ipopt, magnitude, quiet, recheck,
+                           reference, variable_report)
 from .problem import (OUTPUTS, PATH_CONSTRAINTS, SCHEMA_VERSION, Bound, DesignVariable, Problem,
                       ProblemError, fixed_design, header_issues, line_for, parse, set_value,
                       with_default_constraints)
@@ -366,10 +366,8 @@ def _build(problem: MultiPointProblem, config: EngineConfig) -> _Nlp:
     t = ca.MX.sym("t")
     g = ca.vertcat(t - sign * mean / goal_scale,
                    *[r / scales[k] for point in rows for k, r in enumerate(point)])
-    solver = ca.nlpsol("multipoint", "ipopt", {"x": ca.vertcat(x, t), "p": p, "f": t, "g": g}, {
-        "ipopt.hessian_approximation": "limited-memory", "ipopt.print_level": 0,
-        "ipopt.max_iter": problem.max_iter, "ipopt.tol": problem.tolerance, "ipopt.sb": "yes",
-        "print_time": False})
+    solver = ipopt("multipoint", {"x": ca.vertcat(x, t), "p": p, "f": t, "g": g},
+                   problem.max_iter, problem.tolerance)
     start = ca.Function("multipoint_start", [x, p], [sign * mean / goal_scale])
     return _Nlp(solver, probe, start, [b.name for b in items], kinds, scales, sizes, goal_scale)
 

@@ -182,13 +182,19 @@ def _build(problem: Problem, objective, items, config: EngineConfig) -> _Nlp:
     t = ca.MX.sym("t")
     g = ca.vertcat(t - sign * goal / goal_scale,
                    *[r / s for (_, r, _), s in zip(rows, scales)])
-    solver = ca.nlpsol("design", "ipopt", {"x": ca.vertcat(x, t), "p": p, "f": t, "g": g}, {
-        "ipopt.hessian_approximation": "limited-memory", "ipopt.print_level": 0,
-        "ipopt.max_iter": problem.max_iter, "ipopt.tol": problem.tolerance, "ipopt.sb": "yes",
-        "print_time": False})
+    solver = ipopt("design", {"x": ca.vertcat(x, t), "p": p, "f": t, "g": g},
+                   problem.max_iter, problem.tolerance)
     epigraph_start = ca.Function("epigraph_start", [x, p], [sign * goal / goal_scale])
     return _Nlp(solver, probe, epigraph_start, [n for n, _, _ in rows], [k for _, _, k in rows],
                 scales, [r.numel() for _, r, _ in rows])
+
+
+def ipopt(name: str, nlp: dict, max_iter: int, tolerance: float) -> ca.Function:
+    """IPOPT as every mhdscram NLP uses it: L-BFGS Hessian, silent, the problem's limits."""
+    return ca.nlpsol(name, "ipopt", nlp, {
+        "ipopt.hessian_approximation": "limited-memory", "ipopt.print_level": 0,
+        "ipopt.max_iter": max_iter, "ipopt.tol": tolerance, "ipopt.sb": "yes",
+        "print_time": False})
 
 
 def _structure_key(problem: Problem, objective, items, config):
