@@ -36,12 +36,12 @@ from typing import Callable
 import casadi as ca
 import numpy as np
 
-from .analysis import MACH_RANGE, EngineResult
+from .analysis import MACH_RANGE
 from .config import EngineConfig
 from .engine import DESIGN, engine_function
-from .optimisation import (constraint_report, expression, ipopt, magnitude, quiet, recheck,
-                           reference, variable_report)
-from .problem import (OUTPUTS, PATH_CONSTRAINTS, SCHEMA_VERSION, Bound, DesignVariable, Problem,
+from .optimisation import (constraint_report, exact_objective, expression, ipopt, magnitude,
+                           quiet, recheck, reference, variable_report)
+from .problem import (PATH_CONSTRAINTS, SCHEMA_VERSION, Bound, DesignVariable, Problem,
                       ProblemError, fixed_design, header_issues, line_for, parse, set_value,
                       with_default_constraints)
 
@@ -454,19 +454,6 @@ class MultiPointResult:
         return data
 
 
-def _exact_objective(problem, engine: EngineResult | None, design: dict):
-    if engine is None:
-        return None
-    if isinstance(problem.objective, str) and ":" not in problem.objective:
-        return float(getattr(engine, problem.objective))
-    try:  # a Python objective on the exact model's numbers (fails if it needs path rows)
-        outputs = {k: getattr(engine, k) for k in OUTPUTS}
-        value = expression(problem.objective, outputs, design)
-        return float(value)
-    except Exception:  # noqa: BLE001 (any user function failure: no exact figure)
-        return None
-
-
 def single_point_start(problem: MultiPointProblem, *, config: EngineConfig | None = None):
     """A feasible start for the multi-point NLP from single-point solves.
 
@@ -568,7 +555,7 @@ def optimise_multipoint(problem: MultiPointProblem, *, start: str = "single_poin
         engines.append(engine)
         errors.append(error)
         objectives.append(float(np.array(final[i]).ravel()[0]))
-        exact_objectives.append(_exact_objective(problem, engine, design))
+        exact_objectives.append(exact_objective(problem.objective, engine, design))
         values = final[n + i * k_rows: n + (i + 1) * k_rows]
         reports.append([
             constraint_report(b.name, kind, _per_point(b.lower, i), _per_point(b.upper, i),

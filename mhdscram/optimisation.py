@@ -29,7 +29,7 @@ from .analysis import EngineResult, evaluate
 from .config import EngineConfig
 from .engine import DESIGN, engine_function
 from .errors import MhdscramError
-from .problem import PATH_CONSTRAINTS, Bound, Problem, ProblemError, resolve_callable
+from .problem import OUTPUTS, PATH_CONSTRAINTS, Bound, Problem, ProblemError, resolve_callable
 
 ACTIVE_TOLERANCE = 1e-4
 """A constraint or bound is active when within this fraction of its scale of the limit."""
@@ -256,9 +256,8 @@ def optimise(problem: Problem, objective=None, constraints=(), *,
         constraint_report(name, kind, getattr(b, "lower", None), getattr(b, "upper", None),
                           as_array(v), exact, s)
         for b, name, kind, v, s in zip(items, nlp.names, nlp.kinds, final[1:], nlp.scales)]
-    objective_exact = None
-    if exact is not None and objective is None and ":" not in problem.objective:
-        objective_exact = float(getattr(exact, problem.objective))
+    objective_exact = exact_objective(objective if objective is not None else problem.objective,
+                                      exact, full)
     return OptimisationResult(
         problem=problem.name, success=bool(stats["success"]), status=stats["return_status"],
         design=full, objective_name=(problem.objective if objective is None
@@ -277,6 +276,20 @@ def quiet():
     """Keep CasADi's reports of failed trial evaluations off the user's terminal."""
     with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
         yield
+
+
+def exact_objective(objective, engine: EngineResult | None, design: dict):
+    """The objective on the exact model's numbers: a named output, or a Python objective
+    evaluated on the EngineResult's scalars (None if it needs more, e.g. station rows)."""
+    if engine is None:
+        return None
+    if isinstance(objective, str) and ":" not in objective:
+        return float(getattr(engine, objective))
+    try:
+        outputs = {k: getattr(engine, k) for k in OUTPUTS}
+        return float(expression(objective, outputs, design))
+    except Exception:  # noqa: BLE001 (a user function that cannot take plain numbers)
+        return None
 
 
 def recheck(mach, design: dict, config: EngineConfig):

@@ -101,6 +101,8 @@ def test_custom_python_objective_moves_the_optimum(solved, problem):
     assert r.design["magnetic_field"] < solved.design["magnetic_field"] - 0.1
     assert r.objective == pytest.approx(
         r.engine.total_isp - 150.0 * r.design["magnetic_field"] ** 2, rel=1e-3)
+    assert r.objective_exact == pytest.approx(
+        r.engine.total_isp - 150.0 * r.design["magnetic_field"] ** 2, rel=1e-12)
 
 
 def test_power_for_systems_meets_its_power(tmp_path):
