@@ -331,40 +331,34 @@ def _vs(results, name, x, acc, title, no_mhd=None):
     return _impulses(r, acc, x, "mach", _values(r, "mach"), title, no_mhd=no_mhd)
 
 
-def figure_5_7(results, acc="thesis"):
-    return _vs(results, "field", "magnetic_field", acc,
-               "Fig. 5.7: specific impulses vs magnetic field strength\n"
-               "(eta 1.6, sigma 100 S/m, theta_M 0 deg; choke rule)")
-
-
-def figure_5_8(results, acc="thesis"):
-    r = results["field"]
-    return _percent([(r, "mach", _values(r, "mach"), {})], acc, "magnetic_field",
-                    "Fig. 5.8: %MHD vs magnetic field strength (eta 1.6, sigma 100 S/m)")
-
-
-def figure_5_9(results, acc="thesis"):
-    return _vs(results, "conductivity", "conductivity", acc,
-               "Fig. 5.9: specific impulses vs gas conductivity\n"
-               "(B 0.5 T, eta 1.6, theta_M 0 deg; choke rule)")
-
-
-def figure_5_10(results, acc="thesis"):
-    r = results["conductivity"]
-    return _percent([(r, "mach", _values(r, "mach"), {})], acc, "conductivity",
-                    "Fig. 5.10: %MHD vs gas conductivity (B 0.5 T, eta 1.6)")
-
-
-def figure_5_11(results, acc="thesis"):
-    return _vs(results, "load_factor", "load_factor", acc,
+VERSUS = {  # (impulses figure, %MHD figure): (sweep, swept input, their titles)
+    (7, 8): ("field", "magnetic_field",
+             "Fig. 5.7: specific impulses vs magnetic field strength\n"
+             "(eta 1.6, sigma 100 S/m, theta_M 0 deg; choke rule)",
+             "Fig. 5.8: %MHD vs magnetic field strength (eta 1.6, sigma 100 S/m)"),
+    (9, 10): ("conductivity", "conductivity",
+              "Fig. 5.9: specific impulses vs gas conductivity\n"
+              "(B 0.5 T, eta 1.6, theta_M 0 deg; choke rule)",
+              "Fig. 5.10: %MHD vs gas conductivity (B 0.5 T, eta 1.6)"),
+    (11, 12): ("load_factor", "load_factor",
                "Fig. 5.11: specific impulses vs load factor\n"
-               "(B 0.5 T, sigma 100 S/m, theta_M 0 deg)")
+               "(B 0.5 T, sigma 100 S/m, theta_M 0 deg)",
+               "Fig. 5.12: %MHD vs load factor (B 0.5 T, sigma 100 S/m)"),
+}
+"""Figures 5.7-5.12: the impulses and %MHD against one input at M8, M12 and M16."""
 
 
-def figure_5_12(results, acc="thesis"):
-    r = results["load_factor"]
-    return _percent([(r, "mach", _values(r, "mach"), {})], acc, "load_factor",
-                    "Fig. 5.12: %MHD vs load factor (B 0.5 T, sigma 100 S/m)")
+def _versus_impulses(sweep, x, title):
+    def figure(results, acc="thesis"):
+        return _vs(results, sweep, x, acc, title)
+    return figure
+
+
+def _versus_percent(sweep, x, title):
+    def figure(results, acc="thesis"):
+        r = results[sweep]
+        return _percent([(r, "mach", _values(r, "mach"), {})], acc, x, title)
+    return figure
 
 
 def angle_optimum(result: SweepResult, mach: float, column: str = "isp") -> float:
@@ -396,9 +390,12 @@ def figure_5_14(results, acc="thesis"):
                     "sigma 100 S/m)")
 
 
-FIGURES = {1: figure_5_1, 2: figure_5_2, 3: figure_5_3, 4: figure_5_4, 5: figure_5_5,
-           6: figure_5_6, 7: figure_5_7, 8: figure_5_8, 9: figure_5_9, 10: figure_5_10,
-           11: figure_5_11, 12: figure_5_12, 13: figure_5_13, 14: figure_5_14}
+FIGURES = dict(sorted({
+    1: figure_5_1, 2: figure_5_2, 3: figure_5_3, 4: figure_5_4, 5: figure_5_5, 6: figure_5_6,
+    13: figure_5_13, 14: figure_5_14,
+    **{i: _versus_impulses(sweep, x, title) for (i, _), (sweep, x, title, _) in VERSUS.items()},
+    **{j: _versus_percent(sweep, x, title) for (_, j), (sweep, x, _, title) in VERSUS.items()},
+}.items()))
 """Figure number -> function(results[, accounting]) -> matplotlib Figure."""
 
 DELIVERED = tuple(range(3, 15))

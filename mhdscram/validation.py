@@ -217,30 +217,41 @@ STATIC = ("M_e", "P_e", "T_e", "rho_e")
 TOTALS = ("M_e", "Pt_e", "Tt_e")
 
 
+_COMBUSTOR_INPUTS = ((4.0, 60000.0, 700.0), (5.0, 65000.0, 1000.0), (6.0, 70000.0, 1500.0))
+"""Tables 4.4-4.6: inflow M, P [Pa], T [K] (gamma 1.4, R_air, inlet-exit heights)."""
+
+
+def _combustor_table(name, title, extra_column, data, effects, theory, note=""):
+    """Tables 4.4-4.6: ``data`` is (printed extra, model line, theory line) per row;
+    ``theory(state, extra) -> (our extra, combustor keyword arguments, theory exit)``."""
+    inputs = []
+    for k, ((M, P, T), (extra, model_line, theory_line)) in enumerate(
+            zip(_COMBUSTOR_INPUTS, data)):
+        state = _perfect_state(M, P, T, R_AIR, 1.4, COMBUSTOR_HEIGHTS[k])
+
+        def run(s, extra=float(extra)):
+            ours_extra, kwargs, exit_theory = theory(s, extra)
+            out = combustor(s, mass_flow=s.mass_flux * s.area, burn_velocity=s.velocity,
+                            config=CONFIG, effects=effects, **kwargs).outflow
+            return ours_extra, _static_exit(out), _static_exit(exit_theory)
+        inputs.append((state, extra, model_line, theory_line, run))
+    return _duct_table(name, title, STATIC, inputs, extra_column, note)
+
+
 def table_4_4() -> Table:
     """Combustor heat addition (gamma 1.4): Rayleigh flow."""
-    data = [((4.0, 60000.0, 700.0), "2038300", "1.1006 520730 3993.0 0.45251",
-             "1.0995 521438 3994.8 0.45292"),
-            ((5.0, 65000.0, 1000.0), "3225900", "1.7338 449250 5744.4 0.27137",
-             "1.7337 449296 5744.6 0.27139"),
-            ((6.0, 70000.0, 1500.0), "2794100", "2.9663 270150 5460.5 0.17167",
-             "2.9662 270160 5460.7 0.17167")]
-    effects = CombustorEffects(True, False, False, False, False)
-    inputs = []
-    for (M, P, T), dq, model_line, theory_line in data:
-        state = _perfect_state(M, P, T, R_AIR, 1.4, COMBUSTOR_HEIGHTS[len(inputs)])
-
-        def run(s, dq=float(dq)):
-            # the burn law spreads q_comb; scale it so that it adds the table's dq
-            eta_max = 1.0 - math.exp(-burn_rate(CONFIG, s.velocity) * CONFIG.geometry.combustor_length)
-            out = combustor(s, mass_flow=s.mass_flux * s.area, burn_velocity=s.velocity,
-                            config=CONFIG, effects=effects,
-                            heat_of_combustion=dq / eta_max).outflow
-            return dq, _static_exit(out), _static_exit(_rayleigh(s, dq))
-        inputs.append((state, dq, model_line, theory_line, run))
-    return _duct_table("4.4", "combustor heat addition", STATIC, inputs, "dq",
-                       "rows 2-3's dq equal q_comb eta_max of the burn law with u_B = inlet "
-                       "velocity; row 1's is what the thesis added before M reached 1.1")
+    def theory(s, dq):
+        # the burn law spreads q_comb; scale it so that it adds the table's dq
+        eta_max = 1.0 - math.exp(-burn_rate(CONFIG, s.velocity) * CONFIG.geometry.combustor_length)
+        return dq, {"heat_of_combustion": dq / eta_max}, _rayleigh(s, dq)
+    data = [("2038300", "1.1006 520730 3993.0 0.45251", "1.0995 521438 3994.8 0.45292"),
+            ("3225900", "1.7338 449250 5744.4 0.27137", "1.7337 449296 5744.6 0.27139"),
+            ("2794100", "2.9663 270150 5460.5 0.17167", "2.9662 270160 5460.7 0.17167")]
+    return _combustor_table("4.4", "combustor heat addition", "dq", data,
+                            CombustorEffects(True, False, False, False, False), theory,
+                            "rows 2-3's dq equal q_comb eta_max of the burn law with u_B = "
+                            "inlet velocity; row 1's is what the thesis added before M "
+                            "reached 1.1")
 
 
 def _chi_closed(gamma, cf, height, length, width=1.0):
@@ -250,47 +261,27 @@ def _chi_closed(gamma, cf, height, length, width=1.0):
 
 def table_4_5() -> Table:
     """Combustor friction (gamma 1.4): Fanno flow."""
-    data = [((4.0, 60000.0, 700.0), "0.07660", "3.4274 78411 877.8 0.30997",
-             "3.4274 78415 877.8 0.30997"),
-            ((5.0, 65000.0, 1000.0), "0.12859", "3.6500 113930 1637.3 0.24145",
-             "3.6498 113945 1637.4 0.24146"),
-            ((6.0, 70000.0, 1500.0), "0.16685", "3.7410 164940 3237.7 0.17677",
-             "3.7408 164956 3237.9 0.17677")]
-    effects = CombustorEffects(False, False, True, False, False)
-    inputs = []
-    for k, ((M, P, T), chi, model_line, theory_line) in enumerate(data):
-        state = _perfect_state(M, P, T, R_AIR, 1.4, COMBUSTOR_HEIGHTS[k])
-
-        def run(s):
-            chi = _chi_closed(1.4, CONFIG.combustor_friction_coefficient, s.area,
-                              CONFIG.geometry.combustor_length)
-            out = combustor(s, mass_flow=s.mass_flux * s.area, burn_velocity=s.velocity,
-                            config=CONFIG, effects=effects).outflow
-            return chi, _static_exit(out), _static_exit(_fanno(s, chi))
-        inputs.append((state, chi, model_line, theory_line, run))
-    return _duct_table("4.5", "combustor friction", STATIC, inputs, "chi")
+    def theory(s, _):
+        chi = _chi_closed(1.4, CONFIG.combustor_friction_coefficient, s.area,
+                          CONFIG.geometry.combustor_length)
+        return chi, {}, _fanno(s, chi)
+    data = [("0.07660", "3.4274 78411 877.8 0.30997", "3.4274 78415 877.8 0.30997"),
+            ("0.12859", "3.6500 113930 1637.3 0.24145", "3.6498 113945 1637.4 0.24146"),
+            ("0.16685", "3.7410 164940 3237.7 0.17677", "3.7408 164956 3237.9 0.17677")]
+    return _combustor_table("4.5", "combustor friction", "chi", data,
+                            CombustorEffects(False, False, True, False, False), theory)
 
 
 def table_4_6() -> Table:
     """Combustor expansion (gamma 1.4): isentropic area change."""
-    data = [((4.0, 60000.0, 700.0), "4.00", "4.2423 43658 639.2 0.23699",
-             "4.2423 43655 639.2 0.23698"),
-            ((5.0, 65000.0, 1000.0), "2.00", "5.2433 49157 923.3 0.18474",
-             "5.2434 49154 923.3 0.18473"),
-            ((6.0, 70000.0, 1500.0), "1.00", "6.1860 57984 1421.4 0.14155",
-             "6.1860 57983 1421.4 0.14155")]
-    effects = CombustorEffects(False, False, False, True, False)
-    inputs = []
-    for k, ((M, P, T), angle, model_line, theory_line) in enumerate(data):
-        state = _perfect_state(M, P, T, R_AIR, 1.4, COMBUSTOR_HEIGHTS[k])
-
-        def run(s, angle=float(angle)):
-            out = combustor(s, mass_flow=s.mass_flux * s.area, burn_velocity=s.velocity,
-                            angle=math.radians(angle), config=CONFIG, effects=effects).outflow
-            ratio = 1.0 + CONFIG.geometry.combustor_length * math.tan(math.radians(angle)) / s.area
-            return angle, _static_exit(out), _static_exit(_isentropic(s, ratio))
-        inputs.append((state, angle, model_line, theory_line, run))
-    return _duct_table("4.6", "combustor expansion", STATIC, inputs, "theta_B")
+    def theory(s, angle):
+        ratio = 1.0 + CONFIG.geometry.combustor_length * math.tan(math.radians(angle)) / s.area
+        return angle, {"angle": math.radians(angle)}, _isentropic(s, ratio)
+    data = [("4.00", "4.2423 43658 639.2 0.23699", "4.2423 43655 639.2 0.23698"),
+            ("2.00", "5.2433 49157 923.3 0.18474", "5.2434 49154 923.3 0.18473"),
+            ("1.00", "6.1860 57984 1421.4 0.14155", "6.1860 57983 1421.4 0.14155")]
+    return _combustor_table("4.6", "combustor expansion", "theta_B", data,
+                            CombustorEffects(False, False, False, True, False), theory)
 
 
 _HOT_INPUTS = ((1.4, 1e6, 3660.0, 340.0), (2.7, 4.4e6, 5640.0, 345.0), (3.4, 12e6, 7710.0, 350.0))
