@@ -49,7 +49,9 @@ def front_problem(mach: float, *, enthalpy: str = "thesis") -> Problem:
 class FrontPoint:
     """One optimum of the sweep: the bound ``epsilon`` [W] on the power, the exact-model
     ``isp`` [s] and ``electric_power`` [W] at the optimum (None if the exact model
-    rejects it), their smooth-model values, the ``design`` and IPOPT's ``success``."""
+    rejects it), their smooth-model values, the ``design``, IPOPT's ``success`` and the
+    constraints the exact model finds ``violated`` at the optimum (the design core's
+    ``DesignResult.violated``: beyond its EXACT_TOLERANCE, or the design rejected)."""
 
     epsilon: float
     isp: float | None
@@ -60,6 +62,12 @@ class FrontPoint:
     success: bool
     status: str
     iterations: int
+    violated: tuple = ()
+
+    @property
+    def feasible(self) -> bool:
+        """IPOPT converged and the exact model accepts the optimum and meets every bound."""
+        return self.success and self.isp is not None and not self.violated
 
 
 @dataclass(frozen=True)
@@ -79,7 +87,14 @@ class FrontResult:
 
     @property
     def success(self) -> bool:
-        return all(p.success and p.isp is not None for p in self.points)
+        """Every point converged and is feasible in the exact model."""
+        return all(p.feasible for p in self.points)
+
+    @property
+    def failed(self) -> list:
+        """The points that did not converge or that the exact model rejects or finds
+        infeasible (kept in :attr:`points` and the CSV, marked on the plots)."""
+        return [p for p in self.points if not p.feasible]
 
     def isp_at(self, power: float) -> float:
         """The front's Isp at a delivered power [W] (linear between points)."""
@@ -91,16 +106,19 @@ class FrontResult:
         return asdict(self)
 
     def write_csv(self, path) -> None:
-        """One row per front point: epsilon, exact and smooth figures, design, success."""
+        """One row per front point: epsilon, exact and smooth figures, design, IPOPT's
+        success and status, and the exact model's verdict (feasible, what is violated)."""
         names = list(self.variables) or sorted(self.points[0].design) if self.points else []
         with open(path, "w", newline="") as handle:
             writer = csv.writer(handle)
             writer.writerow(["epsilon_W", "isp_s", "electric_power_W", "isp_smooth_s",
-                             "electric_power_smooth_W", *names, "success", "status"])
+                             "electric_power_smooth_W", *names, "success", "status",
+                             "feasible_exact", "violated"])
             for p in self.points:
                 writer.writerow([f"{p.epsilon:.6g}", _fmt(p.isp), _fmt(p.electric_power),
                                  f"{p.isp_smooth:.8g}", f"{p.electric_power_smooth:.8g}",
-                                 *[f"{p.design[n]:.8g}" for n in names], p.success, p.status])
+                                 *[f"{p.design[n]:.8g}" for n in names], p.success, p.status,
+                                 p.feasible, "; ".join(p.violated)])
 
     def plot(self, path=None, ax=None):
         """Isp against delivered power, the base case marked; saved to ``path`` if given.
@@ -110,14 +128,7 @@ class FrontResult:
         fig = None
         if ax is None:
             fig, ax = plt.subplots(figsize=(7.0, 4.8), constrained_layout=True)
-        pts = [p for p in self.points if p.isp is not None]
-        power = np.array([p.electric_power for p in pts]) / 1e6
-        isp = np.array([p.isp for p in pts])
-        ok = np.array([p.success for p in pts], dtype=bool)
-        ax.plot(power, isp, "-", color="C0", lw=1.6, label="front (max Isp at each power)")
-        ax.plot(power[ok], isp[ok], "o", color="C0", ms=4)
-        if (~ok).any():
-            ax.plot(power[~ok], isp[~ok], "x", color="C3", ms=6, label="IPOPT not converged")
+        isp = draw_front(ax, self, "C0", "front (max Isp at each power)")
         if self.base_case is not None:
             b = self.base_case
             ax.plot(b["electric_power"] / 1e6, b["isp"], "*", color="C1", ms=13,
@@ -135,6 +146,25 @@ class FrontResult:
         if path is not None:
             save(fig, path)
         return fig
+
+
+def draw_front(ax, front: FrontResult, colour: str, label: str) -> np.ndarray:
+    """The front's exact-model points on ``ax`` as a line in ``colour``: feasible points as
+    dots, failed ones (:attr:`FrontResult.failed`) as crosses; points the exact model
+    rejects (no Isp) are counted in the label. Returns the Isp values drawn [s]."""
+    pts = sorted((p for p in front.points if p.isp is not None),
+                 key=lambda p: p.electric_power)
+    power = np.array([p.electric_power for p in pts]) / 1e6
+    isp = np.array([p.isp for p in pts])
+    ok = np.array([p.feasible for p in pts], dtype=bool)
+    missing = len(front.points) - len(pts)
+    note = f" ({missing} point(s) rejected by the exact model)" if missing else ""
+    ax.plot(power, isp, "-", color=colour, lw=1.6, label=label + note)
+    ax.plot(power[ok], isp[ok], "o", color=colour, ms=4)
+    if (~ok).any():
+        ax.plot(power[~ok], isp[~ok], "x", color=colour, ms=7, mew=1.5,
+                label="not converged or infeasible in the exact model")
+    return isp
 
 
 def _fmt(value):
@@ -188,7 +218,7 @@ def trade_off_front(problem_or_mach, n_points: int = 9, *, fraction: float = 0.9
         points.append(FrontPoint(float(eps), engine.isp if engine else None,
                                  engine.electric_power if engine else None, result.objective,
                                  smooth_power, dict(result.design), result.success,
-                                 result.status, result.iterations))
+                                 result.status, result.iterations, tuple(result.violated)))
     return FrontResult(mach=float(problem.mach), problem=problem.name, points=points,
                        max_power=float(exact_max), max_power_design=dict(strongest.design),
                        base_case=base_case,
@@ -196,4 +226,4 @@ def trade_off_front(problem_or_mach, n_points: int = 9, *, fraction: float = 0.9
                        variables=problem.variable_names)
 
 
-__all__ = ["FrontPoint", "FrontResult", "front_problem", "trade_off_front"]
+__all__ = ["FrontPoint", "FrontResult", "draw_front", "front_problem", "trade_off_front"]

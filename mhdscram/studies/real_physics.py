@@ -30,7 +30,7 @@ from pathlib import Path
 
 from ..analysis import evaluate
 from ..config import EngineConfig
-from .front import front_problem, trade_off_front
+from .front import draw_front, front_problem, trade_off_front
 
 MACHS = (8.0, 12.0, 16.0)
 SEED = 0.01
@@ -45,6 +45,8 @@ EQUILIBRIUM = EngineConfig(enthalpy="thermally_perfect", chemistry="equilibrium"
 SEEDED = EngineConfig(conductivity_model="seeded")
 WIRINGS = ("segmented_faraday", "continuous_faraday", "hall")
 FRONT_WIRING = "continuous_faraday"
+FRONT_POINTS = 4
+"""Power bounds per front (plus the base case's power): docs/real-physics.md's fronts."""
 
 
 def real_config(electrodes: str = "segmented_faraday") -> EngineConfig:
@@ -99,35 +101,90 @@ def real_front_problem(mach: float):
                             "seed": "K", "electrodes": FRONT_WIRING})
 
 
-def fronts(mach: float, n_points: int = 5) -> dict:
+def fronts(mach: float, n_points: int = FRONT_POINTS) -> dict:
     """The thesis model's and the real-physics model's fronts at one Mach number."""
     return {"thesis": trade_off_front(front_problem(mach), n_points),
             "real": trade_off_front(real_front_problem(mach), n_points)}
 
 
-def front_figure(pair: dict, path=None):
-    """Both fronts of :func:`fronts` on one plot, each with its base case."""
+MODELS = {"thesis": ("C0", "thesis model (frozen, sigma 100 S/m, segmented)"),
+          "real": ("C3", f"real physics (equilibrium, 1 % K seeded, "
+                         f"{FRONT_WIRING.replace('_', ' ')})")}
+"""Colour and legend label of each model's front."""
+
+
+def front_figure(pair: dict, path=None, ax=None):
+    """Both fronts of :func:`fronts` on one plot (on ``ax`` if given), each with its base
+    case; failed points marked (:func:`~mhdscram.studies.front.draw_front`)."""
     from ..plots import plt, save
 
-    fig, ax = plt.subplots(figsize=(7.0, 4.8), constrained_layout=True)
-    for (name, front), colour, label in zip(pair.items(), ("C0", "C3"), (
-            "thesis model (frozen, sigma 100 S/m, segmented)",
-            f"real physics (equilibrium, 1 % K seeded, {FRONT_WIRING.replace('_', ' ')})")):
-        pts = sorted((p.electric_power, p.isp) for p in front.points if p.isp is not None)
-        ax.plot([a / 1e6 for a, _ in pts], [b for _, b in pts], "o-", color=colour, ms=4,
-                label=label)
+    if ax is None:
+        _, ax = plt.subplots(figsize=(7.0, 4.8), constrained_layout=True)
+    for name, front in pair.items():
+        colour, label = MODELS[name]
+        draw_front(ax, front, colour, label)
         b = front.base_case
         if b is not None:
             ax.plot(b["electric_power"] / 1e6, b["isp"], "*", color=colour, ms=12)
     ax.set_xlabel("electric power delivered to the load [MW]")
     ax.set_ylabel("specific impulse Isp (eq. 5.2) [s]")
     mach = next(iter(pair.values())).mach
-    ax.set_title(f"M0 = {mach:g}: max Isp at each delivered power (stars: base case)")
+    ax.set_title(f"M0 = {mach:g}: max Isp at each delivered power (stars: base case)",
+                 fontsize=10)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="lower left")
+    ax.legend(fontsize=7, loc="lower left")
+    if path is not None:
+        save(ax.figure, path)
+    return ax.figure
+
+
+def summary_figure(pairs: dict, path=None):
+    """The fronts at every Mach number side by side (``pairs``: Mach -> :func:`fronts`)."""
+    from ..plots import plt, save
+
+    fig, axes = plt.subplots(1, len(pairs), figsize=(5.0 * len(pairs), 4.6),
+                             constrained_layout=True, squeeze=False)
+    for ax, pair in zip(axes[0], pairs.values()):
+        front_figure(pair, ax=ax)
     if path is not None:
         save(fig, path)
     return fig
+
+
+def front_table(pairs: dict) -> list[dict]:
+    """Per Mach number and model: the largest power the box allows, the Isp with no power
+    drawn, the base case and the front's Isp at the base case's power, failed points."""
+    rows = []
+    for mach, pair in pairs.items():
+        for name, front in pair.items():
+            b = front.base_case or {}
+            power = b.get("electric_power")
+            rows.append({"mach": float(mach), "model": name, "max_power": front.max_power,
+                         "isp_no_power": front.points[0].isp,
+                         "base_power": power, "base_isp": b.get("isp"),
+                         "front_isp_at_base": None if power is None else front.isp_at(power),
+                         "points": len(front.points), "failed": len(front.failed)})
+    return rows
+
+
+def front_markdown(rows) -> str:
+    """:func:`front_table` in Markdown."""
+    def number(value, fmt):
+        return "-" if value is None else format(value, fmt)
+
+    lines = ["| M0 | model | largest power [MW] | Isp at no power [s] | base case [MW, s] | "
+             "front at the base power [s] | base below front [s] | failed points |",
+             "|" + "---|" * 8]
+    for r in rows:
+        gap = (None if r["base_isp"] is None or r["front_isp_at_base"] is None
+               else r["front_isp_at_base"] - r["base_isp"])
+        lines.append(f"| {r['mach']:g} | {r['model']} | {r['max_power'] / 1e6:.4g} | "
+                     f"{number(r['isp_no_power'], '.1f')} | "
+                     f"{number(None if r['base_power'] is None else r['base_power'] / 1e6, '.4g')}, "
+                     f"{number(r['base_isp'], '.1f')} | "
+                     f"{number(r['front_isp_at_base'], '.1f')} | {number(gap, '.1f')} | "
+                     f"{r['failed']} of {r['points']} |")
+    return "\n".join(lines) + "\n"
 
 
 def tables_figure(no_mhd, conductivity, wiring, path=None):
@@ -190,9 +247,12 @@ def markdown(no_mhd, conductivity, wiring) -> str:
     return "\n\n".join(parts) + "\n"
 
 
-def write_study(output_dir, machs=MACHS, front_machs=MACHS, n_points: int = 5) -> list[Path]:
-    """Tables (tables.md, tables.json), their figure and one front plot per Mach number
-    in ``output_dir``; returns the files written."""
+def write_study(output_dir, machs=MACHS, front_machs=MACHS,
+                n_points: int = FRONT_POINTS) -> list[Path]:
+    """Tables (tables.md, tables.json) and their figure; per Mach number of ``front_machs``
+    one front plot (front_mM.png, both models) with each model's front_mM_MODEL.csv and
+    .json; and with fronts, all of them side by side (fronts.png) and their summary
+    (fronts.md, fronts.json), in ``output_dir``. Returns the files written."""
     out = Path(output_dir)
     out.mkdir(parents=True, exist_ok=True)
     tables = (no_mhd_table(machs), conductivity_table(machs), wiring_table(machs))
@@ -201,13 +261,23 @@ def write_study(output_dir, machs=MACHS, front_machs=MACHS, n_points: int = 5) -
     written[1].write_text(json.dumps(dict(zip(("no_mhd", "conductivity", "wiring"), tables)),
                                      indent=1), encoding="utf-8")
     tables_figure(*tables, path=written[2])
+    pairs = {}
     for m in front_machs:
-        pair = fronts(m, n_points)
-        path = out / f"front_m{m:g}.png"
-        front_figure(pair, path)
+        pairs[m] = pair = fronts(m, n_points)
         for name, front in pair.items():
-            front.write_csv(out / f"front_m{m:g}_{name}.csv")
-        written.append(path)
+            stem = out / f"front_m{m:g}_{name}"
+            front.write_csv(stem.with_suffix(".csv"))
+            stem.with_suffix(".json").write_text(json.dumps(front.to_dict(), indent=1),
+                                                 encoding="utf-8")
+            written += [stem.with_suffix(".csv"), stem.with_suffix(".json")]
+        written.append(out / f"front_m{m:g}.png")
+        front_figure(pair, written[-1])
+    if pairs:
+        rows = front_table(pairs)
+        written += [out / "fronts.png", out / "fronts.md", out / "fronts.json"]
+        summary_figure(pairs, written[-3])
+        written[-2].write_text(front_markdown(rows), encoding="utf-8")
+        written[-1].write_text(json.dumps(rows, indent=1), encoding="utf-8")
     return written
 
 
@@ -227,6 +297,7 @@ def main_real_physics(output) -> int:
     return 0
 
 
-__all__ = ["MACHS", "SEED", "conductivity_table", "front_figure", "fronts", "main_real_physics",
-           "markdown", "no_mhd_table", "real_config", "real_front_problem", "tables_figure",
-           "wiring_table", "write_study"]
+__all__ = ["FRONT_POINTS", "MACHS", "SEED", "conductivity_table", "front_figure",
+           "front_markdown", "front_table", "fronts", "main_real_physics", "markdown",
+           "no_mhd_table", "real_config", "real_front_problem", "summary_figure",
+           "tables_figure", "wiring_table", "write_study"]
