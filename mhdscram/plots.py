@@ -50,6 +50,12 @@ def _shade_components(axes, result):
                      rotation=0 if right - left > 1.0 else 45)
 
 
+PNG_COMPRESSION = 1
+"""zlib level of the PNG files: lossless at every level; 1 encodes a figure in about 2/3 of
+the time of the default 6 for files about 5 % larger."""
+
+
 def save(fig, path) -> None:
-    fig.savefig(path, dpi=120)
+    """Write ``fig`` to ``path`` at 120 dpi and close it."""
+    fig.savefig(path, dpi=120, pil_kwargs={"compress_level": PNG_COMPRESSION})
     plt.close(fig)

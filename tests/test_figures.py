@@ -198,3 +198,21 @@ def test_dask_cluster_gives_the_serial_results(tmp_path):
         on_dask = run_sweep(sweep, tmp_path / "dask", scheduler=cluster.scheduler_address,
                             progress=False)
     assert on_dask.csv_path.read_text() == serial.csv_path.read_text()
+
+
+def test_forked_drawing_gives_the_serial_files(sweeps, tmp_path):
+    """The figures drawn in two forked processes are pixel for pixel those drawn in this one
+    (each worker starts from the same loaded sweeps)."""
+    from PIL import Image
+
+    from mhdscram.studies.figures import draw_figures, figure_files
+
+    pixels = {}
+    for workers in (1, 2):
+        files = figure_files(tmp_path / str(workers))[4:7]  # figs 5.4, 5.4 delivered, 5.5
+        (tmp_path / str(workers)).mkdir()
+        written = draw_figures(sweeps, files, workers)
+        assert written == [path for _, _, path in files]
+        pixels[workers] = [np.asarray(Image.open(path)) for path in written]
+    for serial, forked in zip(pixels[1], pixels[2]):
+        np.testing.assert_array_equal(serial, forked)

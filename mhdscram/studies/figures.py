@@ -405,26 +405,62 @@ DELIVERED = tuple(range(3, 15))
 """Figures that involve the generator's power, drawn again with the delivered power."""
 
 
-def make_figures(output_dir, *, jobs: int = 1, progress: bool = True,
-                 sweeps_dir=None) -> list[Path]:
+DRAW_WORKERS = 2
+"""Processes drawing the figures (forked once the sweeps are loaded, so each starts with
+them and matplotlib imported): a figure costs about 0.2 s of matplotlib, mostly text and
+tick layout and the constrained layout's measuring pass (docs/performance.md)."""
+
+
+def figure_files(output_dir) -> list[tuple]:
+    """(figure number, accounting, path) of every figure :func:`make_figures` writes."""
+    out = Path(output_dir)
+    files = []
+    for number in FIGURES:
+        files.append((number, "thesis", out / f"fig5_{number:02d}.png"))
+        if number in DELIVERED:
+            files.append((number, "delivered", out / f"fig5_{number:02d}_delivered.png"))
+    return files
+
+
+_RESULTS: dict = {}
+"""The sweeps the drawing processes read (set before they are forked)."""
+
+
+def _draw(task) -> Path:
+    number, accounting, path = task
+    figure = FIGURES[number]
+    save(figure(_RESULTS) if accounting == "thesis" else figure(_RESULTS, accounting), path)
+    return path
+
+
+def draw_figures(results: dict, files, workers: int = DRAW_WORKERS) -> list[Path]:
+    """Draw ``files`` (from :func:`figure_files`) from the sweeps ``results``: in
+    ``workers`` forked processes where the platform forks, else in this one."""
+    import multiprocessing
+
+    _RESULTS.clear()
+    _RESULTS.update(results)
+    try:
+        if workers < 2 or "fork" not in multiprocessing.get_all_start_methods():
+            return [_draw(task) for task in files]
+        with multiprocessing.get_context("fork").Pool(workers) as pool:
+            return pool.map(_draw, files, chunksize=1)
+    finally:
+        _RESULTS.clear()
+
+
+def make_figures(output_dir, *, jobs: int = 1, progress: bool = True, sweeps_dir=None,
+                 draw_workers: int = DRAW_WORKERS) -> list[Path]:
     """Run the figure sweeps and write every figure as PNG; returns the files written.
 
     ``output_dir/fig5_NN.png`` (thesis accounting), ``output_dir/fig5_NN_delivered.png``
     (delivered power, figures 5.3-5.14) and the sweeps' files under ``output_dir/sweeps``.
+    ``jobs`` processes run the sweeps, ``draw_workers`` draw the figures.
     """
     out = Path(output_dir)
     out.mkdir(parents=True, exist_ok=True)
     results = run_figure_sweeps(out, jobs=jobs, progress=progress, sweeps_dir=sweeps_dir)
-    written = []
-    for number, function in FIGURES.items():
-        path = out / f"fig5_{number:02d}.png"
-        save(function(results), path)
-        written.append(path)
-        if number in DELIVERED:
-            path = out / f"fig5_{number:02d}_delivered.png"
-            save(function(results, "delivered"), path)
-            written.append(path)
-    return written
+    return draw_figures(results, figure_files(out), draw_workers)
 
 
 def main_figures(output=None, jobs: int = 1, progress: bool = True) -> int:
@@ -446,5 +482,6 @@ def main_figures(output=None, jobs: int = 1, progress: bool = True) -> int:
     return 0
 
 
-__all__ = ["FIGURES", "SWEEPS", "angle_optimum", "ideal_isp_fit", "main_figures",
-           "make_figures", "run_figure_sweeps", "thesis_fits"]
+__all__ = ["DRAW_WORKERS", "FIGURES", "SWEEPS", "angle_optimum", "draw_figures",
+           "figure_files", "ideal_isp_fit", "main_figures", "make_figures", "run_figure_sweeps",
+           "thesis_fits"]
