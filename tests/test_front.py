@@ -80,7 +80,9 @@ def test_csv_png_and_exit_code(front, tmp_path, capsys):
     front.write_csv(tmp_path / "f.csv")
     rows = list(csv.DictReader(open(tmp_path / "f.csv")))
     assert len(rows) == len(front.points)
-    assert {"epsilon_W", "isp_s", "electric_power_W", "magnetic_field", "success"} <= set(rows[0])
+    assert {"epsilon_W", "isp_s", "electric_power_W", "magnetic_field", "success",
+            "feasible_exact", "violated"} <= set(rows[0])
+    assert all(r["feasible_exact"] == "True" and r["violated"] == "" for r in rows)
     fig = front.plot(tmp_path / "f.png")
     ax = fig.axes[0]
     assert "[MW]" in ax.get_xlabel() and "[s]" in ax.get_ylabel()
