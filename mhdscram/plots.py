@@ -50,6 +50,34 @@ def _shade_components(axes, result):
                      rotation=0 if right - left > 1.0 else 45)
 
 
+MARGINS = {"left": 1.05, "right": 0.15, "bottom": 0.55, "top": 0.15, "gap": 0.12}
+"""Fixed margins [in] of :func:`place_axes`: room for two-line y labels beside five-digit
+tick labels, the x label, and the gap between stacked panels."""
+TITLE_LINE = 10.0 * 1.3 / 72.0
+"""Height [in] of one line of a 10-pt figure title."""
+
+
+def place_axes(fig, axes, legend=None) -> None:
+    """Stack ``axes`` (one column) in ``fig`` with the fixed :data:`MARGINS`, below the
+    figure title's lines and, given a figure ``legend``, left of it (its width measured
+    from its own text alone).
+
+    This replaces a layout engine: constrained layout measures every tick label of every
+    axes twice per figure, about a quarter of the drawing time of these figures."""
+    width, height = fig.get_size_inches()
+    title = fig.get_suptitle()
+    top = MARGINS["top"] + (title.count("\n") + 1) * TITLE_LINE if title else MARGINS["top"]
+    right = MARGINS["right"]
+    if legend is not None:
+        box = legend.get_window_extent(fig.canvas.get_renderer())
+        right += box.width / fig.dpi
+    n = len(axes)
+    panel = (height - MARGINS["bottom"] - top - (n - 1) * MARGINS["gap"]) / n
+    fig.subplots_adjust(left=MARGINS["left"] / width, right=1.0 - right / width,
+                        bottom=MARGINS["bottom"] / height, top=1.0 - top / height,
+                        hspace=MARGINS["gap"] / panel)
+
+
 PNG_COMPRESSION = 1
 """zlib level of the PNG files: lossless at every level; 1 encodes a figure in about 2/3 of
 the time of the default 6 for files about 5 % larger."""

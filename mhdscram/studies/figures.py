@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..plots import plt, save
+from ..plots import MARGINS, place_axes, plt, save
 from .sweep import SweepResult, load_sweep, process_pool, run_sweep
 
 BASE = {"magnetic_field": 0.5, "load_factor": 1.6, "conductivity": 100.0,
@@ -140,13 +140,13 @@ def _fit_args(name, value, x_name, xs):
 
 def _impulse_figure(title, panels=3, height=8.2, acc=None):
     """A figure of ``panels`` stacked axes; with ``acc`` its title names the power accounting."""
-    fig, axes = plt.subplots(panels, 1, sharex=True, figsize=(8.4, height),
-                             layout="constrained")
+    fig, axes = plt.subplots(panels, 1, sharex=True, figsize=(8.4, height))
     if acc is not None:
         title = f"{title}\nMHD power: {ACCOUNTING[acc]['note']}"
-    fig.suptitle(title, fontsize=10)
+    fig.suptitle(title, fontsize=10, y=1.0 - MARGINS["top"] / height, va="top")
     for ax in np.atleast_1d(axes):
         ax.grid(alpha=0.3)
+    place_axes(fig, np.atleast_1d(axes))
     return fig, np.atleast_1d(axes)
 
 
@@ -209,7 +209,9 @@ def _impulses(result, acc, x, group, values, title, *, fits=True, no_mhd=None):
     axes[-1].set_xlabel(LABELS[x][2])
     if fits:
         _fit_legend(axes[0])
-    fig.legend(*axes[0].get_legend_handles_labels(), loc="outside right upper", fontsize=7)
+    legend = fig.legend(*axes[0].get_legend_handles_labels(), loc="upper right", fontsize=7,
+                        bbox_to_anchor=(1.0, 1.0))
+    place_axes(fig, axes, legend)
     return fig
 
 
@@ -407,8 +409,8 @@ DELIVERED = tuple(range(3, 15))
 
 DRAW_WORKERS = 2
 """Processes drawing the figures (forked once the sweeps are loaded, so each starts with
-them and matplotlib imported): a figure costs about 0.2 s of matplotlib, mostly text and
-tick layout and the constrained layout's measuring pass (docs/performance.md)."""
+them and matplotlib imported): a figure costs about 0.15 s of matplotlib, mostly text and
+tick layout (docs/performance.md)."""
 
 
 def figure_files(output_dir) -> list[tuple]:
