@@ -430,7 +430,9 @@ def _parser() -> argparse.ArgumentParser:
 
     p = _command(sub, "figures", cmd_figures)
     p.add_argument("-o", "--output", help="output folder (default results/thesis-figures)")
-    p.add_argument("--jobs", type=int, default=1, help="local worker processes, >= 1 (default 1)")
+    p.add_argument("--jobs", type=int, default=1,
+                   help="worker processes running the sweeps and drawing, >= 1 (default 1; "
+                        "more pays only on idle cores)")
     p.add_argument("--real-physics", action="store_true",
                    help="instead: the real-physics study of docs/real-physics.md (tables and "
                         "fronts at M8, M12, M16; default folder results/real-physics)")

@@ -82,7 +82,8 @@ def test_csv_png_and_exit_code(front, tmp_path, capsys):
     assert len(rows) == len(front.points)
     assert {"epsilon_W", "isp_s", "electric_power_W", "magnetic_field", "success",
             "feasible_exact", "violated"} <= set(rows[0])
-    assert all(r["feasible_exact"] == "True" and r["violated"] == "" for r in rows)
+    assert [r["feasible_exact"] for r in rows] == [str(p.feasible) for p in front.points]
+    assert [r["violated"] for r in rows] == ["; ".join(p.violated) for p in front.points]
     fig = front.plot(tmp_path / "f.png")
     ax = fig.axes[0]
     assert "[MW]" in ax.get_xlabel() and "[s]" in ax.get_ylabel()

@@ -89,6 +89,7 @@ def test_failed_front_points_are_kept_reported_and_marked(tmp_path):
     (the rejected one, having no Isp, is named in the legend)."""
     front = _pair(8.0)["real"]
     assert not front.success and len(front.failed) == 3
+    assert _pair(8.0)["thesis"].success and not _pair(8.0)["thesis"].failed
     front.write_csv(tmp_path / "f.csv")
     rows = list(csv.DictReader(open(tmp_path / "f.csv")))
     assert [r["feasible_exact"] for r in rows] == ["True", "True", "False", "False", "False"]

@@ -407,12 +407,6 @@ DELIVERED = tuple(range(3, 15))
 """Figures that involve the generator's power, drawn again with the delivered power."""
 
 
-DRAW_WORKERS = 2
-"""Processes drawing the figures (forked once the sweeps are loaded, so each starts with
-them and matplotlib imported): a figure costs about 0.15 s of matplotlib, mostly text and
-tick layout (docs/performance.md)."""
-
-
 def figure_files(output_dir) -> list[tuple]:
     """(figure number, accounting, path) of every figure :func:`make_figures` writes."""
     out = Path(output_dir)
@@ -435,9 +429,11 @@ def _draw(task) -> Path:
     return path
 
 
-def draw_figures(results: dict, files, workers: int = DRAW_WORKERS) -> list[Path]:
-    """Draw ``files`` (from :func:`figure_files`) from the sweeps ``results``: in
-    ``workers`` forked processes where the platform forks, else in this one."""
+def draw_figures(results: dict, files, workers: int = 1) -> list[Path]:
+    """Draw ``files`` (from :func:`figure_files`) from the sweeps ``results``: in this
+    process, or in ``workers`` processes forked once the sweeps are loaded (each starts
+    with them and matplotlib imported) where the platform forks. The same files either
+    way; forking pays only when cores are idle (docs/performance.md)."""
     import multiprocessing
 
     _RESULTS.clear()
@@ -452,17 +448,18 @@ def draw_figures(results: dict, files, workers: int = DRAW_WORKERS) -> list[Path
 
 
 def make_figures(output_dir, *, jobs: int = 1, progress: bool = True, sweeps_dir=None,
-                 draw_workers: int = DRAW_WORKERS) -> list[Path]:
+                 draw_workers: int | None = None) -> list[Path]:
     """Run the figure sweeps and write every figure as PNG; returns the files written.
 
     ``output_dir/fig5_NN.png`` (thesis accounting), ``output_dir/fig5_NN_delivered.png``
     (delivered power, figures 5.3-5.14) and the sweeps' files under ``output_dir/sweeps``.
-    ``jobs`` processes run the sweeps, ``draw_workers`` draw the figures.
+    ``jobs`` processes run the sweeps, ``draw_workers`` (default ``jobs``) draw the figures.
     """
     out = Path(output_dir)
     out.mkdir(parents=True, exist_ok=True)
     results = run_figure_sweeps(out, jobs=jobs, progress=progress, sweeps_dir=sweeps_dir)
-    return draw_figures(results, figure_files(out), draw_workers)
+    workers = jobs if draw_workers is None else draw_workers
+    return draw_figures(results, figure_files(out), workers)
 
 
 def main_figures(output=None, jobs: int = 1, progress: bool = True) -> int:
@@ -484,6 +481,6 @@ def main_figures(output=None, jobs: int = 1, progress: bool = True) -> int:
     return 0
 
 
-__all__ = ["DRAW_WORKERS", "FIGURES", "SWEEPS", "angle_optimum", "draw_figures",
+__all__ = ["FIGURES", "SWEEPS", "angle_optimum", "draw_figures",
            "figure_files", "ideal_isp_fit", "main_figures", "make_figures", "run_figure_sweeps",
            "thesis_fits"]

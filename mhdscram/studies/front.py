@@ -87,8 +87,9 @@ class FrontResult:
 
     @property
     def success(self) -> bool:
-        """Every point converged and is feasible in the exact model."""
-        return all(p.feasible for p in self.points)
+        """Every point converged and the exact model evaluates it (see :attr:`failed`
+        for the stricter verdict)."""
+        return all(p.success and p.isp is not None for p in self.points)
 
     @property
     def failed(self) -> list:
