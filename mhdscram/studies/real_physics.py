@@ -17,8 +17,9 @@ Three tables at each flight Mach number, every entry one exact evaluation
 And :func:`fronts`: the Isp / delivered-power front (:func:`~mhdscram.studies.front.
 trade_off_front`) of the thesis box for the thesis model and for the real-physics model
 (the same variables; 1 % K; continuous Faraday electrodes), drawn on one plot by
-:func:`front_figure`. :func:`write_study` writes all of it (``mhdscram figures
---real-physics``).
+:func:`front_figure`, every Mach number side by side by :func:`summary_figure` and
+summarised by :func:`front_table`. :func:`write_study` writes all of it (``mhdscram
+figures --real-physics``).
 """
 
 from __future__ import annotations
@@ -169,8 +170,8 @@ def front_table(pairs: dict) -> list[dict]:
 
 def front_markdown(rows) -> str:
     """:func:`front_table` in Markdown."""
-    def number(value, fmt):
-        return "-" if value is None else format(value, fmt)
+    def number(value, fmt, factor=1.0):
+        return "-" if value is None else format(value * factor, fmt)
 
     lines = ["| M0 | model | largest power [MW] | Isp at no power [s] | base case [MW, s] | "
              "front at the base power [s] | base below front [s] | failed points |",
@@ -180,7 +181,7 @@ def front_markdown(rows) -> str:
                else r["front_isp_at_base"] - r["base_isp"])
         lines.append(f"| {r['mach']:g} | {r['model']} | {r['max_power'] / 1e6:.4g} | "
                      f"{number(r['isp_no_power'], '.1f')} | "
-                     f"{number(None if r['base_power'] is None else r['base_power'] / 1e6, '.4g')}, "
+                     f"{number(r['base_power'], '.4g', 1e-6)}, "
                      f"{number(r['base_isp'], '.1f')} | "
                      f"{number(r['front_isp_at_base'], '.1f')} | {number(gap, '.1f')} | "
                      f"{r['failed']} of {r['points']} |")
