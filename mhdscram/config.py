@@ -63,6 +63,11 @@ class EngineConfig:
         it needs ``enthalpy="thermally_perfect"``; :mod:`mhdscram.gas.shifting`).
     seed : ``"K"`` (default) or ``"Cs"``: the seed element of ``conductivity_model="seeded"``
         (sigma and beta from the local plasma; the design input ``seed_mass_fraction``).
+    hall_parameter_per_tesla : float or None
+        The electron mobility mu_e [1/T] of the constant conductivity, beta = mu_e B
+        (a finite number >= 0); sets ``conductivity_model`` to
+        ``ConstantConductivity(mu_e)``. None (default): the model's own (0 in the thesis).
+        Not with the seeded plasma, which computes beta from the local gas.
 
     Magnet (:mod:`mhdscram.components.magnet`)
     ------------------------------------------
@@ -89,6 +94,7 @@ class EngineConfig:
     electrodes: SegmentedFaraday = field(default_factory=SegmentedFaraday)
     chemistry: FrozenChemistry = field(default_factory=FrozenChemistry)
     seed: Literal["K", "Cs"] = "K"
+    hall_parameter_per_tesla: float | None = None
     magnet_volume_factor: float = 1.0
     magnet_specific_stored_energy: float | None = None
 
@@ -121,6 +127,9 @@ class EngineConfig:
         if self.seed not in SEEDS:
             raise ValueError(f"seed must be one of {', '.join(map(repr, SEEDS))}, "
                              f"not {self.seed!r}")
+        if self.hall_parameter_per_tesla is not None:
+            object.__setattr__(self, "conductivity_model", _constant_with_mobility(
+                self.conductivity_model, self.hall_parameter_per_tesla))
         if self.conductivity_model == "seeded":
             object.__setattr__(self, "conductivity_model", SeededConductivity(self.seed))
         for name, models in (("electrodes", ELECTRODES),
@@ -173,6 +182,15 @@ class EngineConfig:
         """The same configuration with every step count scaled by ``factor``."""
         return replace(self, **{f.name: max(4, int(round(getattr(self, f.name) * factor)))
                                 for f in fields(self) if f.name.endswith("_steps")})
+
+
+def _constant_with_mobility(model, mobility) -> ConstantConductivity:
+    """``ConstantConductivity(mobility)``, if ``model`` is the constant conductivity."""
+    constant = ConstantConductivity(mobility)  # checks the number
+    if model not in ("constant", ConstantConductivity(), constant):
+        raise ValueError("hall_parameter_per_tesla sets beta = mu_e B of conductivity_model "
+                         f"'constant' only, not of {model!r} (the seeded plasma computes beta)")
+    return constant
 
 
 def _model(name, value, models):

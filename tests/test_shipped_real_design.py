@@ -12,7 +12,9 @@ import pytest
 import yaml
 
 from mhdscram import evaluate
-from mhdscram.components.models import ContinuousFaraday, SeededConductivity
+from mhdscram.components.models import (ConstantConductivity, ContinuousFaraday,
+                                         SeededConductivity)
+from mhdscram.config import EngineConfig
 from mhdscram.design.core import solve
 from mhdscram.design.problem import ProblemError, load_problem, problem_from_text
 from mhdscram.errors import ModelLimitError
@@ -47,11 +49,29 @@ def test_the_file_sets_the_real_physics():
     ("{magnet_volume_factor: 0.5}", "p.yaml:4: physics.magnet_volume_factor: "
                                     "magnet_volume_factor must be at least 1"),
     ("{colour: red}", "p.yaml:4: physics.colour: unknown key"),
+    ("{hall_parameter_per_tesla: -1}", "p.yaml:4: physics.hall_parameter_per_tesla: "
+                                       "hall_parameter_per_tesla must be a finite number >= 0"),
+    ("{hall_parameter_per_tesla: fast}", "p.yaml:4: physics.hall_parameter_per_tesla: "
+                                         "hall_parameter_per_tesla must be a finite number"),
+    ("{conductivity_model: seeded, hall_parameter_per_tesla: 1}",
+     "p.yaml:4: physics.hall_parameter_per_tesla: hall_parameter_per_tesla sets beta = mu_e B "
+     "of conductivity_model 'constant' only"),
 ])
 def test_bad_physics_is_one_line_naming_the_key(physics, message):
     with pytest.raises(ProblemError) as error:
         problem_from_text(TEXT.replace("PHYSICS", physics), "p.yaml")
     assert len(error.value.lines()) == 1 and error.value.lines()[0].startswith(message)
+
+
+def test_the_hall_parameter_per_tesla_key_sets_the_constant_mobility():
+    problem = problem_from_text(TEXT.replace(
+        "PHYSICS", "{electrodes: continuous_faraday, hall_parameter_per_tesla: 2.0}"))
+    assert problem.config().conductivity_model == ConstantConductivity(2.0)
+    assert problem.config() == EngineConfig(electrodes="continuous_faraday",
+                                            conductivity_model=ConstantConductivity(2.0),
+                                            hall_parameter_per_tesla=2.0)
+    again = problem_from_text(yaml.safe_dump(problem.to_dict()))
+    assert again.config() == problem.config()
 
 
 @pytest.fixture(scope="module")

@@ -31,6 +31,7 @@ functions. Every method takes floats or CasADi expressions.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -50,9 +51,11 @@ class ConstantConductivity:
     hall_parameter_per_tesla: float = 0.0
 
     def __post_init__(self):
-        if not self.hall_parameter_per_tesla >= 0.0:
-            raise ValueError("hall_parameter_per_tesla must be >= 0 [1/T], "
-                             f"got {self.hall_parameter_per_tesla!r}")
+        mobility = self.hall_parameter_per_tesla
+        if isinstance(mobility, bool) or not isinstance(mobility, (int, float)) \
+                or not 0.0 <= mobility < math.inf:
+            raise ValueError(f"hall_parameter_per_tesla must be a finite number >= 0 [1/T], "
+                             f"got {mobility!r}")
 
     def transport(self, gas, pressure, temperature, conductivity, magnetic_field):
         """(sigma [S/m], beta [-]) at one generator station."""

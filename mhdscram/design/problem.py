@@ -37,7 +37,7 @@ DEFAULT_CONSTRAINTS = {"min_mach_combustor": EngineConfig.combustor_min_mach,
 """Choking limits applied when a problem does not state its own (section 4.3-4.4)."""
 
 PHYSICS = ("enthalpy", "chemistry", "conductivity_model", "seed", "electrodes",
-           "magnet_volume_factor", "magnet_specific_stored_energy")
+           "hall_parameter_per_tesla", "magnet_volume_factor", "magnet_specific_stored_energy")
 """Keys of a problem's ``physics`` section: the EngineConfig options a problem may set."""
 
 OUTPUTS = tuple(SCALARS)
