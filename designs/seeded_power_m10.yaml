@@ -15,6 +15,10 @@ physics:
   conductivity_model: seeded
   seed: K
   electrodes: continuous_faraday
+  # RK4 steps of the combustor and generator marches (default 200): at the optimum every
+  # figure of merit is within 4e-5 of a 400-step march (docs/real-physics.md section 5)
+  combustor_steps: 50
+  generator_steps: 50
 design_variables:
   magnetic_field: {initial: 2.0, lower: 0.1, upper: 6.0}
   load_factor: {initial: 1.6, lower: 1.05, upper: 4.0}

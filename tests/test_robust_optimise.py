@@ -36,7 +36,8 @@ import yaml
 import mhdscram as ms
 
 BOX = {"magnetic_field": (0.0, 2.5), "load_factor": (1.0, 3.0),
-       "generator_angle_deg": (0.0, 15.0), "combustor_angle_deg": (0.0, 5.0)}
+       "generator_angle_deg": (0.0, 15.0), "combustor_angle_deg": (0.0, 5.0),
+       "seed_mass_fraction": (0.001, 0.03)}
 BASE = {"magnetic_field": 0.5, "load_factor": 1.6, "generator_angle_deg": 0.0,
         "conductivity": 100.0, "combustor_angle_deg": 0.0}
 CHOKING = {"min_mach_combustor": (1.1, None), "min_mach_generator": (1.02, None)}
@@ -56,6 +57,7 @@ class Case:
     start: dict = field(default_factory=dict)
     fixed: dict = field(default_factory=dict)  # inputs held at other than BASE
     box: dict = field(default_factory=dict)  # bounds other than BOX
+    physics: dict = field(default_factory=dict)  # EngineConfig options beyond the enthalpy
 
     def bounds(self, name) -> tuple:
         return self.box.get(name, BOX[name])
@@ -68,7 +70,7 @@ class Case:
         start = {**self.base, **self.start}
         data = {
             "schema_version": 1, "name": self.name, "flight": {"mach": self.mach},
-            "physics": {"enthalpy": self.enthalpy},
+            "physics": {"enthalpy": self.enthalpy, **self.physics},
             "fixed": {k: v for k, v in self.base.items() if k not in self.variables},
             "design_variables": {v: {"initial": start[v], "lower": self.bounds(v)[0],
                                      "upper": self.bounds(v)[1]} for v in self.variables},
@@ -77,6 +79,9 @@ class Case:
                                 if value is not None} for k, b in self.constraints.items()},
         }
         return yaml.safe_dump(data, sort_keys=False)
+
+    def config(self, formulation) -> ms.EngineConfig:
+        return ms.EngineConfig(enthalpy=self.enthalpy, formulation=formulation, **self.physics)
 
     def __hash__(self):
         return hash(self.name)
@@ -139,7 +144,7 @@ def _feasible(result, case, slack=0.0):
 
 def _evaluate(case, design: dict, formulation="exact"):
     return ms.evaluate(case.mach, **{**case.base, **design}, choke_rule=False,
-                       config=ms.EngineConfig(enthalpy=case.enthalpy, formulation=formulation))
+                       config=case.config(formulation))
 
 
 def _exact(case, point):
@@ -266,3 +271,33 @@ def test_smooth_and_exact_models_agree_at_fixed_designs(mach, enthalpy, design):
         assert getattr(smooth, name) == pytest.approx(getattr(exact, name), rel=5e-4), name
     assert abs(smooth.max_temperature - exact.max_temperature) <= 0.4
     assert abs(smooth.total_isp / exact.total_isp - 1.0) > 1e-7  # two models, not one
+
+
+# --- the real-physics options (issue 11 item 3) -------------------------------------------
+# The same checks with the Hall current, the seeded plasma and shifting equilibrium. Lean:
+# one or two variables each, because every real-physics configuration compiles its own
+# engine and NLP and its exact evaluations cost 2-30 times the thesis'.
+
+REAL_CASES = [
+    # continuous Faraday electrodes, constant sigma, beta = 1/T x B: the Hall current makes a
+    # strong field cost power (sigma / (1 + beta^2)); the Hall-parameter bound is active
+    Case("m10-continuous-field-load-power", 10, "thesis", ("magnetic_field", "load_factor"),
+         "electric_power", {"max_hall_parameter": (None, 2.0)},
+         physics={"electrodes": "continuous_faraday", "hall_parameter_per_tesla": 1.0}),
+    # frozen gas, K-seeded plasma: the seed's mass counts in the Isp, its electrons in sigma
+    Case("m10-seeded-seed-total", 10, "thesis", ("seed_mass_fraction",), "total_isp",
+         fixed={"seed_mass_fraction": 0.01, "magnetic_field": 1.0},
+         physics={"conductivity_model": "seeded"}),
+    # shifting equilibrium (constant sigma, segmented electrodes): the field alone under a
+    # power floor, as m10-field-isp-power with the frozen gas
+    Case("m10-equilibrium-field-isp", 10, "thermally_perfect", ("magnetic_field",), "isp",
+         {"electric_power": (2.0e6, None)}, {"magnetic_field": 1.5},
+         physics={"chemistry": "equilibrium"}),
+]
+
+
+@pytest.mark.parametrize("case", REAL_CASES, ids=[c.name for c in REAL_CASES])
+def test_real_physics_solves_feasibly_and_beats_the_exhaustive_search(case, tmp_dir):
+    assert np.isfinite(_start_value(case)), "start"
+    r = solve(case, tmp_dir)
+    _check_against_search(case, r)

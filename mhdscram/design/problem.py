@@ -37,8 +37,10 @@ DEFAULT_CONSTRAINTS = {"min_mach_combustor": EngineConfig.combustor_min_mach,
 """Choking limits applied when a problem does not state its own (section 4.3-4.4)."""
 
 PHYSICS = ("enthalpy", "chemistry", "conductivity_model", "seed", "electrodes",
-           "hall_parameter_per_tesla", "magnet_volume_factor", "magnet_specific_stored_energy")
-"""Keys of a problem's ``physics`` section: the EngineConfig options a problem may set."""
+           "hall_parameter_per_tesla", "magnet_volume_factor", "magnet_specific_stored_energy",
+           "combustor_steps", "generator_steps", "nozzle_closed_steps", "nozzle_open_steps")
+"""Keys of a problem's ``physics`` section: the EngineConfig options a problem may set
+(the models, their constants and the marches' RK4 step counts)."""
 
 OUTPUTS = tuple(SCALARS)
 """Names an objective or a constraint may use (the scalar fields of EngineResult)."""
