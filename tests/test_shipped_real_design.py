@@ -6,6 +6,7 @@ the file's start; benchmarks/bench_real_design.py solves it from ten random star
 """
 
 import itertools
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -92,6 +93,19 @@ def test_the_optimum_is_feasible_and_not_on_every_bound(optimum):
                 if min(result.design[v.name] - v.lower, v.upper - result.design[v.name])
                 < 1e-3 * (v.upper - v.lower)]
     assert "magnetic_field" not in on_bound and "load_factor" not in on_bound
+
+
+def test_the_coarse_march_moves_no_figure_of_merit(optimum):
+    """The file marches combustor and generator in 50 RK4 steps: at its optimum every figure
+    of merit is within 1e-4 (0.01 %) of the default 200-step march (measured: 3.7e-5 in the
+    delivered power, 2e-6 or less in the others)."""
+    problem, result = optimum
+    assert problem.config().generator_steps == problem.config().combustor_steps == 50
+    fine = evaluate(10.0, choke_rule=False, config=replace(
+        problem.config(), combustor_steps=200, generator_steps=200), **result.design)
+    for name in ("isp", "total_isp", "electric_power", "magnet_stored_energy",
+                 "max_hall_parameter", "max_temperature", "min_mach_generator"):
+        assert getattr(result.engine, name) == pytest.approx(getattr(fine, name), rel=1e-4), name
 
 
 def _grid_isp(design):
