@@ -52,6 +52,11 @@ def main(argv=None):
             print(f"  {n}: {min(values):.6g} to {max(values):.6g}")
     print(f"warm solve: median {statistics.median(solves):.1f} s "
           f"(issue 11 budget 10 s, {statistics.median(solves) / 10:.1f} x)")
+    if good:
+        iterations = [r.iterations for r in good]
+        warm = statistics.median(r.timings["solve"] for r in good)
+        print(f"over the converged starts: median {warm:.1f} s, "
+              f"{statistics.median(iterations):g} iterations ({min(iterations)}-{max(iterations)})")
 
 
 if __name__ == "__main__":
