@@ -37,7 +37,7 @@ import mhdscram as ms
 
 BOX = {"magnetic_field": (0.0, 2.5), "load_factor": (1.0, 3.0),
        "generator_angle_deg": (0.0, 15.0), "combustor_angle_deg": (0.0, 5.0),
-       "seed_mass_fraction": (0.001, 0.03)}
+       "seed_mass_fraction": (1e-4, 0.03)}
 BASE = {"magnetic_field": 0.5, "load_factor": 1.6, "generator_angle_deg": 0.0,
         "conductivity": 100.0, "combustor_angle_deg": 0.0}
 CHOKING = {"min_mach_combustor": (1.1, None), "min_mach_generator": (1.02, None)}
@@ -274,9 +274,13 @@ def test_smooth_and_exact_models_agree_at_fixed_designs(mach, enthalpy, design):
 
 
 # --- the real-physics options (issue 11 item 3) -------------------------------------------
-# The same checks with the Hall current, the seeded plasma and shifting equilibrium. Lean:
-# one or two variables each, because every real-physics configuration compiles its own
-# engine and NLP and its exact evaluations cost 2-30 times the thesis'.
+# The same checks with the Hall current and the seeded plasma. Lean: one or two variables
+# each, because every real-physics configuration compiles its own engine and NLP (measured
+# cold, load 4-5: 38 s and 131 s for the two cases). Shifting equilibrium is checked the
+# same way by tests/test_shipped_real_design.py (the shipped design's solve against a grid
+# of exact evaluations); a case of its own here (M10, thermally perfect, B alone, max Isp
+# with >= 2 MW, from 1.5 T) passed in 7 iterations but took 369 s cold, most of it the NLP
+# build, too much of the suite's time.
 
 REAL_CASES = [
     # continuous Faraday electrodes, constant sigma, beta = 1/T x B: the Hall current makes a
@@ -284,15 +288,14 @@ REAL_CASES = [
     Case("m10-continuous-field-load-power", 10, "thesis", ("magnetic_field", "load_factor"),
          "electric_power", {"max_hall_parameter": (None, 2.0)},
          physics={"electrodes": "continuous_faraday", "hall_parameter_per_tesla": 1.0}),
-    # frozen gas, K-seeded plasma: the seed's mass counts in the Isp, its electrons in sigma
-    Case("m10-seeded-seed-total", 10, "thesis", ("seed_mass_fraction",), "total_isp",
+    # frozen gas, K-seeded plasma: more seed conducts more (the power floor wants it), and
+    # costs Isp (its mass, and the energy the stronger generator takes): an interior seed.
+    # Thermally perfect: sigma follows T steeply, and the thesis enthalpy's 50 K Cp blend
+    # moves the smooth model's power by 2.2e-4 of the exact one's, past the 1e-4 above
+    Case("m10-seeded-seed-total", 10, "thermally_perfect", ("seed_mass_fraction",), "total_isp",
+         {"electric_power": (2.0e6, None)},
          fixed={"seed_mass_fraction": 0.01, "magnetic_field": 1.0},
          physics={"conductivity_model": "seeded"}),
-    # shifting equilibrium (constant sigma, segmented electrodes): the field alone under a
-    # power floor, as m10-field-isp-power with the frozen gas
-    Case("m10-equilibrium-field-isp", 10, "thermally_perfect", ("magnetic_field",), "isp",
-         {"electric_power": (2.0e6, None)}, {"magnetic_field": 1.5},
-         physics={"chemistry": "equilibrium"}),
 ]
 
 
