@@ -36,7 +36,8 @@ import yaml
 import mhdscram as ms
 
 BOX = {"magnetic_field": (0.0, 2.5), "load_factor": (1.0, 3.0),
-       "generator_angle_deg": (0.0, 15.0), "combustor_angle_deg": (0.0, 5.0)}
+       "generator_angle_deg": (0.0, 15.0), "combustor_angle_deg": (0.0, 5.0),
+       "seed_mass_fraction": (1e-4, 0.03)}
 BASE = {"magnetic_field": 0.5, "load_factor": 1.6, "generator_angle_deg": 0.0,
         "conductivity": 100.0, "combustor_angle_deg": 0.0}
 CHOKING = {"min_mach_combustor": (1.1, None), "min_mach_generator": (1.02, None)}
@@ -56,6 +57,7 @@ class Case:
     start: dict = field(default_factory=dict)
     fixed: dict = field(default_factory=dict)  # inputs held at other than BASE
     box: dict = field(default_factory=dict)  # bounds other than BOX
+    physics: dict = field(default_factory=dict)  # EngineConfig options beyond the enthalpy
 
     def bounds(self, name) -> tuple:
         return self.box.get(name, BOX[name])
@@ -68,7 +70,7 @@ class Case:
         start = {**self.base, **self.start}
         data = {
             "schema_version": 1, "name": self.name, "flight": {"mach": self.mach},
-            "physics": {"enthalpy": self.enthalpy},
+            "physics": {"enthalpy": self.enthalpy, **self.physics},
             "fixed": {k: v for k, v in self.base.items() if k not in self.variables},
             "design_variables": {v: {"initial": start[v], "lower": self.bounds(v)[0],
                                      "upper": self.bounds(v)[1]} for v in self.variables},
@@ -77,6 +79,9 @@ class Case:
                                 if value is not None} for k, b in self.constraints.items()},
         }
         return yaml.safe_dump(data, sort_keys=False)
+
+    def config(self, formulation) -> ms.EngineConfig:
+        return ms.EngineConfig(enthalpy=self.enthalpy, formulation=formulation, **self.physics)
 
     def __hash__(self):
         return hash(self.name)
@@ -139,7 +144,7 @@ def _feasible(result, case, slack=0.0):
 
 def _evaluate(case, design: dict, formulation="exact"):
     return ms.evaluate(case.mach, **{**case.base, **design}, choke_rule=False,
-                       config=ms.EngineConfig(enthalpy=case.enthalpy, formulation=formulation))
+                       config=case.config(formulation))
 
 
 def _exact(case, point):
@@ -266,3 +271,36 @@ def test_smooth_and_exact_models_agree_at_fixed_designs(mach, enthalpy, design):
         assert getattr(smooth, name) == pytest.approx(getattr(exact, name), rel=5e-4), name
     assert abs(smooth.max_temperature - exact.max_temperature) <= 0.4
     assert abs(smooth.total_isp / exact.total_isp - 1.0) > 1e-7  # two models, not one
+
+
+# --- the real-physics options (issue 11 item 3) -------------------------------------------
+# The same checks with the Hall current and the seeded plasma. Lean: one or two variables
+# each, because every real-physics configuration compiles its own engine and NLP (measured
+# cold, load 4-5: 38 s and 131 s for the two cases). Shifting equilibrium is checked the
+# same way by tests/test_shipped_real_design.py (the shipped design's solve against a grid
+# of exact evaluations); a case of its own here (M10, thermally perfect, B alone, max Isp
+# with >= 2 MW, from 1.5 T) passed in 7 iterations but took 369 s cold, most of it the NLP
+# build, too much of the suite's time.
+
+REAL_CASES = [
+    # continuous Faraday electrodes, constant sigma, beta = 1/T x B: the Hall current makes a
+    # strong field cost power (sigma / (1 + beta^2)); the Hall-parameter bound is active
+    Case("m10-continuous-field-load-power", 10, "thesis", ("magnetic_field", "load_factor"),
+         "electric_power", {"max_hall_parameter": (None, 2.0)},
+         physics={"electrodes": "continuous_faraday", "hall_parameter_per_tesla": 1.0}),
+    # frozen gas, K-seeded plasma: more seed conducts more (the power floor wants it), and
+    # costs Isp (its mass, and the energy the stronger generator takes): an interior seed.
+    # Thermally perfect: sigma follows T steeply, and the thesis enthalpy's 50 K Cp blend
+    # moves the smooth model's power by 2.2e-4 of the exact one's, past the 1e-4 above
+    Case("m10-seeded-seed-total", 10, "thermally_perfect", ("seed_mass_fraction",), "total_isp",
+         {"electric_power": (2.0e6, None)},
+         fixed={"seed_mass_fraction": 0.01, "magnetic_field": 1.0},
+         physics={"conductivity_model": "seeded"}),
+]
+
+
+@pytest.mark.parametrize("case", REAL_CASES, ids=[c.name for c in REAL_CASES])
+def test_real_physics_solves_feasibly_and_beats_the_exhaustive_search(case, tmp_dir):
+    assert np.isfinite(_start_value(case)), "start"
+    r = solve(case, tmp_dir)
+    _check_against_search(case, r)

@@ -6,13 +6,16 @@ the file's start; benchmarks/bench_real_design.py solves it from ten random star
 """
 
 import itertools
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
 import yaml
 
 from mhdscram import evaluate
-from mhdscram.components.models import ContinuousFaraday, SeededConductivity
+from mhdscram.components.models import (ConstantConductivity, ContinuousFaraday,
+                                         SeededConductivity)
+from mhdscram.config import EngineConfig
 from mhdscram.design.core import solve
 from mhdscram.design.problem import ProblemError, load_problem, problem_from_text
 from mhdscram.errors import ModelLimitError
@@ -47,11 +50,29 @@ def test_the_file_sets_the_real_physics():
     ("{magnet_volume_factor: 0.5}", "p.yaml:4: physics.magnet_volume_factor: "
                                     "magnet_volume_factor must be at least 1"),
     ("{colour: red}", "p.yaml:4: physics.colour: unknown key"),
+    ("{hall_parameter_per_tesla: -1}", "p.yaml:4: physics.hall_parameter_per_tesla: "
+                                       "hall_parameter_per_tesla must be a finite number >= 0"),
+    ("{hall_parameter_per_tesla: fast}", "p.yaml:4: physics.hall_parameter_per_tesla: "
+                                         "hall_parameter_per_tesla must be a finite number"),
+    ("{conductivity_model: seeded, hall_parameter_per_tesla: 1}",
+     "p.yaml:4: physics.hall_parameter_per_tesla: hall_parameter_per_tesla sets beta = mu_e B "
+     "of conductivity_model 'constant' only"),
 ])
 def test_bad_physics_is_one_line_naming_the_key(physics, message):
     with pytest.raises(ProblemError) as error:
         problem_from_text(TEXT.replace("PHYSICS", physics), "p.yaml")
     assert len(error.value.lines()) == 1 and error.value.lines()[0].startswith(message)
+
+
+def test_the_hall_parameter_per_tesla_key_sets_the_constant_mobility():
+    problem = problem_from_text(TEXT.replace(
+        "PHYSICS", "{electrodes: continuous_faraday, hall_parameter_per_tesla: 2.0}"))
+    assert problem.config().conductivity_model == ConstantConductivity(2.0)
+    assert problem.config() == EngineConfig(electrodes="continuous_faraday",
+                                            conductivity_model=ConstantConductivity(2.0),
+                                            hall_parameter_per_tesla=2.0)
+    again = problem_from_text(yaml.safe_dump(problem.to_dict()))
+    assert again.config() == problem.config()
 
 
 @pytest.fixture(scope="module")
@@ -72,6 +93,19 @@ def test_the_optimum_is_feasible_and_not_on_every_bound(optimum):
                 if min(result.design[v.name] - v.lower, v.upper - result.design[v.name])
                 < 1e-3 * (v.upper - v.lower)]
     assert "magnetic_field" not in on_bound and "load_factor" not in on_bound
+
+
+def test_the_coarse_march_moves_no_figure_of_merit(optimum):
+    """The file marches combustor and generator in 50 RK4 steps: at its optimum every figure
+    of merit is within 1e-4 (0.01 %) of the default 200-step march (measured: 3.7e-5 in the
+    delivered power, 2e-6 or less in the others)."""
+    problem, result = optimum
+    assert problem.config().generator_steps == problem.config().combustor_steps == 50
+    fine = evaluate(10.0, choke_rule=False, config=replace(
+        problem.config(), combustor_steps=200, generator_steps=200), **result.design)
+    for name in ("isp", "total_isp", "electric_power", "magnet_stored_energy",
+                 "max_hall_parameter", "max_temperature", "min_mach_generator"):
+        assert getattr(result.engine, name) == pytest.approx(getattr(fine, name), rel=1e-4), name
 
 
 def _grid_isp(design):
