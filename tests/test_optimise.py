@@ -76,11 +76,13 @@ def test_same_optimum_from_ten_random_starts(solved, problem):
 def test_nlp_gradients_match_finite_differences(solved, problem):
     nlp = core.built_nlp(problem)[0]
     x = ca.MX.sym("x", len(problem.design_variables))
-    p0 = [problem.fixed_design()[k] for k in nlp.fixed_names] + [1.0]  # fixed inputs, weight
+    points = problem.as_points()
+    p0 = core._p0(points, nlp.fixed_names)  # fixed inputs, weight, the variables' scales
     outs = ca.vertcat(*[ca.vec(o) for o in nlp.probe(x, p0)])
     jac = ca.Function("jacobian_ad", [x], [ca.jacobian(outs, x)])
     value = ca.Function("value", [x], [outs])
-    x0 = np.array([5.0, 1.0, 2.0])  # angle, field, load factor (scales are 1)
+    x0 = np.array([5.0, 1.0, 2.0]) / [v.reference for v in points.shared_variables
+                                      + points.point_variables]  # angle, field, load factor
     analytic = np.array(jac(x0))
     for i in range(3):
         step = np.zeros(3)

@@ -3,16 +3,21 @@
 A problem (:class:`~mhdscram.design.problem.Problem`, one flight Mach number, or
 :class:`~mhdscram.design.problem.MultiPointProblem`, a schedule) becomes, for IPOPT:
 
-- decision variables ``x``: each design variable divided by its scale, declared once:
-  a *shared* variable takes one value at every point (hardware), a *point* variable one
-  value per point (what can be set in flight);
-- NLP parameters ``p``: the fixed design inputs and the point weights, so changing a
-  fixed value or a weight re-solves the same built NLP; variable and constraint bounds
-  are IPOPT's ``lbx``/``ubx``/``lbg``/``ubg``, re-set at every solve, never built in;
+- decision variables ``x``: each design variable divided by its scale (by default the
+  span of its bounds: :attr:`~mhdscram.design.problem.DesignVariable.reference`),
+  declared once: a *shared* variable takes one value at every point (hardware), a
+  *point* variable one value per point (what can be set in flight);
+- NLP parameters ``p``: the fixed design inputs, the point weights and the variables'
+  scales, so changing a fixed value, a weight or a bound re-solves the same built NLP;
+  variable and constraint bounds are IPOPT's ``lbx``/``ubx``/``lbg``/``ubg``, re-set at
+  every solve, never built in;
 - constraints ``g``: every point's named constraints, each divided by its reference
   size from the output registry (:mod:`mhdscram.registry`); a path constraint
-  (``max_temperature`` ...) is one row per marched station; a Python constraint is
-  divided by the power of ten of its value at the start;
+  (``max_temperature`` ...) is two rows, its smallest and its largest value over the
+  marched stations, each bounded like every station (the same feasible set as a row per
+  station: 4 rows instead of 400 to 800, an IPOPT iteration about a third cheaper and
+  fewer iterations, docs/performance.md); a Python constraint is divided by the power
+  of ten of its value at the start;
 - the objective over the points, in epigraph form (minimise ``t`` subject to
   ``t >= -sign * f``): ``aggregate="mean"`` uses the weighted mean of the points'
   objectives (one point: the objective itself), ``"worst"`` the worst point's (one
@@ -20,7 +25,9 @@ A problem (:class:`~mhdscram.design.problem.Problem`, one flight Mach number, or
   costs one engine evaluation and one forward Jacobian per point.
 
 The engine is the smooth formulation (``EngineConfig(formulation="smooth")``): every
-function IPOPT sees is twice differentiable; gradients and Jacobians are CasADi's AD
+output is twice differentiable, and so is every row IPOPT sees but where a path
+constraint's extreme moves from one station to the next (a kink of the size of the
+difference between neighbouring stations); gradients and Jacobians are CasADi's AD
 through the marches and the rootfinders; the Hessian is L-BFGS (an exact Hessian
 through the rootfinders costs more than it saves: docs/model-notes.md). After IPOPT,
 :func:`solve` clips the optimum into its bounds (IPOPT's bound slack leaves a variable up
@@ -101,7 +108,8 @@ def expression(item, outputs, design):
     not a number or an expression is a ValueError naming it."""
     if isinstance(item, Bound):
         if item.name in PATH_CONSTRAINTS:
-            return ca.vertcat(*[ca.vec(outputs[r]) for r in PATH_CONSTRAINTS[item.name]])
+            return extremes(ca.vertcat(*[ca.vec(outputs[r])
+                                         for r in PATH_CONSTRAINTS[item.name]]))
         item = item.name
     function = _callable_of(item)
     if function is None:
@@ -119,6 +127,12 @@ def expression(item, outputs, design):
         raise ValueError(f"{label} returned {type(value).__name__} ({value!r:.60}), not a "
                          "number or a CasADi expression")
     return value
+
+
+def extremes(stations):
+    """(smallest, largest) of a path output's stations: ``lower <= every station <= upper``
+    holds exactly when both extremes meet both bounds."""
+    return ca.vertcat(ca.mmin(stations), ca.mmax(stations))
 
 
 def _checked(item, outputs, design, key):
@@ -218,37 +232,45 @@ def cache_size() -> int:
 def _structure_key(problem: MultiPointProblem, objective, items, config):
     """What an NLP's structure depends on (not the start, bounds, weights or fixed values)."""
     return (tuple(float(m) for m in problem.machs), config,
-            tuple((v.name, v.reference) for v in problem.shared_variables),
-            tuple((v.name, v.reference) for v in problem.point_variables),
+            tuple(v.name for v in problem.shared_variables),
+            tuple(v.name for v in problem.point_variables),
             objective, problem.sense, problem.aggregate,
             tuple(b.name if isinstance(b, Bound) else b for b in items),
             problem.max_iter, problem.tolerance)
 
 
+def _variables(problem: MultiPointProblem) -> list:
+    """The design variable of each entry of ``x``: the shared ones, then each point's."""
+    return list(problem.shared_variables) + list(problem.point_variables) * len(problem.machs)
+
+
 def _point_design(x, p, problem, i, fixed_names):
+    """Point ``i``'s design inputs from ``x`` and ``p`` (``p`` ends with x's scales)."""
     ns, npv = len(problem.shared_variables), len(problem.point_variables)
+    first = len(fixed_names) + len(problem.machs)  # after the fixed inputs and the weights
+    scales = [p[first + j] for j in range(ns + len(problem.machs) * npv)]
     design = {k: p[j] for j, k in enumerate(fixed_names)}
-    design.update({v.name: x[j] * v.reference for j, v in enumerate(problem.shared_variables)})
-    design.update({v.name: x[ns + i * npv + j] * v.reference
+    design.update({v.name: x[j] * scales[j] for j, v in enumerate(problem.shared_variables)})
+    design.update({v.name: x[ns + i * npv + j] * scales[ns + i * npv + j]
                    for j, v in enumerate(problem.point_variables)})
     return design
 
 
 def _x0(problem: MultiPointProblem) -> list:
     """The start, clipped into the bounds, divided by the scales."""
-    def scaled(v, value):
-        return min(max(float(value), v.lower), v.upper) / v.reference
-
-    x0 = [scaled(v, v.initial) for v in problem.shared_variables]
+    starts = [v.initial for v in problem.shared_variables]
     for i in range(len(problem.machs)):
-        x0 += [scaled(v, per_point(v.initial, i)) for v in problem.point_variables]
-    return x0
+        starts += [per_point(v.initial, i) for v in problem.point_variables]
+    return [min(max(float(value), v.lower), v.upper) / v.reference
+            for v, value in zip(_variables(problem), starts)]
 
 
 def _p0(problem: MultiPointProblem, fixed_names) -> list:
+    """The NLP's parameters: the fixed inputs, the weights (their sum 1), x's scales."""
     fixed = problem.fixed_design()
     total = float(sum(problem.weights))
-    return [fixed[k] for k in fixed_names] + [w / total for w in problem.weights]
+    return ([fixed[k] for k in fixed_names] + [w / total for w in problem.weights]
+            + [v.reference for v in _variables(problem)])
 
 
 def _build(problem: MultiPointProblem, objective, items, config: EngineConfig) -> Nlp:
@@ -256,7 +278,7 @@ def _build(problem: MultiPointProblem, objective, items, config: EngineConfig) -
     n = len(problem.machs)
     ns, npv = len(problem.shared_variables), len(problem.point_variables)
     x = ca.MX.sym("x", ns + n * npv)
-    p = ca.MX.sym("p", len(fixed_names) + n)
+    p = ca.MX.sym("p", len(fixed_names) + n + ns + n * npv)
     goals, rows = [], []
     for i, mach in enumerate(problem.machs):
         design = _point_design(x, p, problem, i, fixed_names)
@@ -292,11 +314,18 @@ def _build(problem: MultiPointProblem, objective, items, config: EngineConfig) -
 
 
 def ipopt(name: str, nlp: dict, max_iter: int, tolerance: float) -> ca.Function:
-    """IPOPT as every mhdscram NLP uses it: L-BFGS Hessian, silent, the problem's limits."""
+    """IPOPT as every mhdscram NLP uses it: L-BFGS Hessian, silent, the problem's limits.
+
+    Only the derivatives IPOPT uses are built: the constraint Jacobian (forward mode, a
+    few variables) and the objective's gradient. CasADi would also build, by default, the
+    gradient of the Lagrangian in the parameters (reverse mode through every march, to
+    report the multipliers ``lam_p``, which nothing here reads): with an empty cache its
+    compile cost 10 of the 26 s of a first ``mhdscram optimise`` (docs/performance.md).
+    """
     return ca.nlpsol(name, "ipopt", nlp, {
         "ipopt.hessian_approximation": "limited-memory", "ipopt.print_level": 0,
         "ipopt.max_iter": max_iter, "ipopt.tol": tolerance, "ipopt.sb": "yes",
-        "print_time": False})
+        "print_time": False, "calc_lam_p": False, "no_nlp_grad": True})
 
 
 def built_nlp(problem, objective=None, constraints=(), config: EngineConfig | None = None):
@@ -517,7 +546,7 @@ def solve(problem, objective=None, constraints=(), *, config: EngineConfig | Non
             lower, upper = per_point(b.lower, i), per_point(b.upper, i)
             lbg += [(-np.inf if lower is None else lower / s)] * size
             ubg += [(np.inf if upper is None else upper / s)] * size
-    variables = problem.shared_variables + problem.point_variables * n
+    variables = _variables(problem)
     lower = np.array([v.lower / v.reference for v in variables])
     upper = np.array([v.upper / v.reference for v in variables])
     x0, p0 = _x0(problem), _p0(problem, nlp.fixed_names)
