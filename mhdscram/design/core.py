@@ -16,7 +16,8 @@ A problem (:class:`~mhdscram.design.problem.Problem`, one flight Mach number, or
   (``max_temperature`` ...) is two rows, its smallest and its largest value over the
   marched stations, each bounded like every station (the same feasible set as a row per
   station: 4 rows instead of 400 to 800, an IPOPT iteration about a third cheaper and
-  fewer iterations, docs/performance.md); a Python constraint is divided by the power
+  fewer iterations, docs/performance.md; one row per station only to move a choked
+  start, :func:`_rows`); a Python constraint is divided by the power
   of ten of its value at the start;
 - the objective over the points, in epigraph form (minimise ``t`` subject to
   ``t >= -sign * f``): ``aggregate="mean"`` uses the weighted mean of the points'
@@ -58,7 +59,7 @@ from ..analysis import EngineResult, evaluate
 from ..config import EngineConfig
 from ..engine import engine_function
 from ..errors import InputError, MhdscramError
-from ..registry import DESIGN, OUTPUTS, PATH_CONSTRAINTS, reference
+from ..registry import DESIGN, INPUTS, OUTPUTS, PATH_CONSTRAINTS, reference
 from .problem import Bound, MultiPointProblem, Problem, ProblemError, per_point, resolve_callable
 
 ACTIVE_TOLERANCE = 1e-4
@@ -108,8 +109,7 @@ def expression(item, outputs, design):
     not a number or an expression is a ValueError naming it."""
     if isinstance(item, Bound):
         if item.name in PATH_CONSTRAINTS:
-            return extremes(ca.vertcat(*[ca.vec(outputs[r])
-                                         for r in PATH_CONSTRAINTS[item.name]]))
+            return ca.vertcat(*[ca.vec(outputs[r]) for r in PATH_CONSTRAINTS[item.name]])
         item = item.name
     function = _callable_of(item)
     if function is None:
@@ -127,12 +127,6 @@ def expression(item, outputs, design):
         raise ValueError(f"{label} returned {type(value).__name__} ({value!r:.60}), not a "
                          "number or a CasADi expression")
     return value
-
-
-def extremes(stations):
-    """(smallest, largest) of a path output's stations: ``lower <= every station <= upper``
-    holds exactly when both extremes meet both bounds."""
-    return ca.vertcat(ca.mmin(stations), ca.mmax(stations))
 
 
 def _checked(item, outputs, design, key):
@@ -284,7 +278,7 @@ def _build(problem: MultiPointProblem, objective, items, config: EngineConfig) -
         design = _point_design(x, p, problem, i, fixed_names)
         outputs = point_engine(mach, config).call({k: design[k] for k in DESIGN})
         goals.append(_checked(objective, outputs, design, f"objective.{problem.sense}"))
-        rows.append([ca.vec(_checked(b, outputs, design, f"constraints.{_name(b)}"))
+        rows.append([_rows(b, _checked(b, outputs, design, f"constraints.{_name(b)}"), config)
                      for b in items])
     probe = ca.Function("design_probe", [x, p], goals + [r for point in rows for r in point])
     with quiet():
@@ -311,6 +305,19 @@ def _build(problem: MultiPointProblem, objective, items, config: EngineConfig) -
     start = ca.Function("epigraph_start", [x, p], [ca.mmax(ca.vertcat(*epigraph))])
     return Nlp(solver, probe, start, kinds, scales,
                [[r.numel() for r in point] for point in rows], goal_scale, fixed_names)
+
+
+def _rows(item, value, config: EngineConfig):
+    """A constraint's rows in the NLP: a path constraint's two extremes over the stations
+    (``lower <= every station <= upper`` holds exactly when both meet both bounds), or,
+    in the unguarded model that moves a choked start (``choked_margin=None``), every
+    station: past the sonic point the floored stations' Mach numbers hardly move with
+    the design, so the smallest alone gives IPOPT no way out, while the rows of every
+    station upstream do. Any other constraint: its value, as a column."""
+    value = ca.vec(value)
+    if _kind(item) != "path" or config.choked_margin is None:
+        return value
+    return ca.vertcat(ca.mmin(value), ca.mmax(value))
 
 
 def ipopt(name: str, nlp: dict, max_iter: int, tolerance: float) -> ca.Function:
@@ -539,23 +546,12 @@ def solve(problem, objective=None, constraints=(), *, config: EngineConfig | Non
     nlp, problem, objective, items, config = built_nlp(problem, objective, constraints, config)
     built = time.perf_counter()
     n = len(problem.machs)
-    lbg, ubg = [0.0] * (n if problem.aggregate == "worst" else 1), []
-    ubg = [np.inf] * len(lbg)
-    for i in range(n):
-        for b, size, s in zip(items, nlp.sizes[i], nlp.scales):
-            lower, upper = per_point(b.lower, i), per_point(b.upper, i)
-            lbg += [(-np.inf if lower is None else lower / s)] * size
-            ubg += [(np.inf if upper is None else upper / s)] * size
-    variables = _variables(problem)
-    lower = np.array([v.lower / v.reference for v in variables])
-    upper = np.array([v.upper / v.reference for v in variables])
     x0, p0 = _x0(problem), _p0(problem, nlp.fixed_names)
-    bounds = (lower, upper, lbg, ubg)
     restored = False
     if not _evaluates(nlp, x0, p0) and config.choked_margin is not None:
-        x0, restored = _unchoked_start(problem, objective, constraints, config, x0, p0, bounds)
+        x0, restored = _unchoked_start(problem, objective, constraints, config, x0, p0)
     restarted = time.perf_counter()
-    x_opt, stats = _run(nlp, x0, p0, bounds)
+    x_opt, stats = _run(nlp, x0, p0, _bounds(nlp, problem, items))
     solved = time.perf_counter()
     with quiet():
         final = nlp.probe(x_opt, p0)
@@ -595,6 +591,23 @@ def solve(problem, objective=None, constraints=(), *, config: EngineConfig | Non
         restored_start=restored)
 
 
+def _bounds(nlp, problem, items, scales=None):
+    """(lbx, ubx, lbg, ubg) of a built NLP for the problem's bounds, scaled as IPOPT sees
+    them (the variables by ``scales``, default their references)."""
+    n = len(problem.machs)
+    lbg = [0.0] * (n if problem.aggregate == "worst" else 1)
+    ubg = [np.inf] * len(lbg)
+    for i in range(n):
+        for b, size, s in zip(items, nlp.sizes[i], nlp.scales):
+            lower, upper = per_point(b.lower, i), per_point(b.upper, i)
+            lbg += [(-np.inf if lower is None else lower / s)] * size
+            ubg += [(np.inf if upper is None else upper / s)] * size
+    variables = _variables(problem)
+    scales = np.array([v.reference for v in variables]) if scales is None else scales
+    return (np.array([v.lower for v in variables]) / scales,
+            np.array([v.upper for v in variables]) / scales, lbg, ubg)
+
+
 def _run(nlp, x0, p0, bounds):
     """IPOPT from x0: (the optimum clipped into its bounds, IPOPT's stats)."""
     lower, upper, lbg, ubg = bounds
@@ -613,15 +626,27 @@ def _evaluates(nlp, x, p) -> bool:
     return all(np.all(np.isfinite(as_array(v))) for v in values)
 
 
-def _unchoked_start(problem, objective, constraints, config, x0, p0, bounds):
+def _unchoked_start(problem, objective, constraints, config, x0, p0):
     """(a start the guarded model can evaluate, whether it moved) for a start that has
     choked. The same problem is solved first without the NaN guard (``choked_margin=None``):
     there the floored numbers past the sonic point violate the Mach-number constraints,
     so IPOPT moves out of the choked region; its end point starts the guarded solve if the
     guarded model evaluates there. Otherwise the start stays as given, and IPOPT reports
-    the invalid number it meets there."""
-    free, *_ = built_nlp(problem, objective, constraints, replace(config, choked_margin=None))
-    x_free, _ = _run(free, x0, p0, bounds)
+    the invalid number it meets there.
+
+    This solve sees each variable in the input's typical size (``scale`` if given, else
+    the registry's), not its span: from the choked M8 start of the robustness tests the
+    span-scaled solve stalls in the choked region (200 iterations), the typical-size one
+    leaves it. The scales are NLP parameters, so it is the same built NLP either way."""
+    free, _, _, items, _ = built_nlp(problem, objective, constraints,
+                                     replace(config, choked_margin=None))
+    variables = _variables(problem)
+    typical = np.array([v.scale or INPUTS[v.name].scale for v in variables])
+    span = np.array([v.reference for v in variables])
+    p_free = list(p0[:len(p0) - len(variables)]) + list(typical)
+    x_free, _ = _run(free, np.asarray(x0) * span / typical, p_free,
+                     _bounds(free, problem, items, typical))
+    x_free = x_free * typical / span
     guarded, *_ = built_nlp(problem, objective, constraints, config)
     if _evaluates(guarded, x_free, p0):
         return list(x_free), True
