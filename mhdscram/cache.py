@@ -29,9 +29,12 @@ from __future__ import annotations
 import atexit
 import hashlib
 import os
+import pickle
 import platform
 import re
 import shutil
+import signal
+import subprocess
 import sys
 import tempfile
 import time
@@ -293,6 +296,54 @@ def persistent_function(role: str, spec, build: Callable[[], ca.Function]) -> ca
     if LOADS["failed_compiles"] == failed:
         _store(function, path, _stem(role, spec))
     return function
+
+
+_CHILD = """
+import importlib, pickle, sys
+module, _, name = sys.argv[1].partition(":")
+getattr(importlib.import_module(module), name)(pickle.load(sys.stdin.buffer))
+"""
+
+
+_ASKED: set = set()
+
+
+def build_elsewhere(role: str, spec, target: str) -> subprocess.Popen | None:
+    """Start a second process that builds and stores the function ``role`` for ``spec``,
+    so that its compile runs beside this process's (each C compile uses one core).
+
+    ``target`` (``"module:function"``) is called there with ``spec`` and must build the
+    function through :func:`persistent_function` (``"mhdscram.engine:packed_engine_function"``
+    for an engine). Nothing starts, and None is returned, when the cache is off, no
+    compiler is on PATH, ``spec`` cannot be stored or sent, or the entry is there
+    already or was asked for once in this process. Wait for the process with :func:`finish_elsewhere` before loading the
+    entry; if it fails, the entry is missing and this process builds it as usual.
+    """
+    path = entry_path(role, spec)
+    if (not enabled() or compiler() is None or _ADDRESS.search(repr(spec)) or path in _ASKED
+            or path.is_file() or (directory().is_dir() and not os.access(directory(), os.W_OK))):
+        return None
+    _ASKED.add(path)  # once per process: a failed build is not tried again elsewhere
+    try:
+        data = pickle.dumps(spec)
+        process = subprocess.Popen([sys.executable, "-c", _CHILD, target],
+                                   stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
+                                   stderr=subprocess.DEVNULL)
+        process.stdin.write(data)
+        process.stdin.close()
+    except (OSError, pickle.PicklingError, AttributeError, TypeError):
+        return None
+    return process
+
+
+def finish_elsewhere(process: subprocess.Popen | None, stop: bool = False) -> None:
+    """Wait for a :func:`build_elsewhere` process, or with ``stop`` interrupt it (as a
+    Ctrl-C would: it removes its compile files and stores nothing) and wait."""
+    if process is None:
+        return
+    if stop and process.poll() is None:
+        process.send_signal(signal.SIGINT)
+    process.wait()
 
 
 def entries() -> list[Path]:

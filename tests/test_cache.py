@@ -198,6 +198,37 @@ def test_two_processes_filling_the_cache_at_once_both_succeed(private_cache):
     assert float(third(0.7)) == np.exp(0.7) * 0.7
 
 
+ELSEWHERE = """
+import casadi as ca
+from mhdscram import cache
+
+def build(scale):
+    x = ca.SX.sym("x")
+    return cache.persistent_function("elsewhere", scale, lambda: ca.Function(
+        "tiny", [x], [scale * ca.sin(x) + x**2], cache.jit_options()))
+"""
+
+
+@needs_compiler
+def test_a_function_built_in_a_second_process_is_loaded_here(private_cache, tmp_path,
+                                                              monkeypatch):
+    """What solve() does with the re-check's engine while it builds the NLP: a second
+    process builds and stores it, this one then loads it and builds nothing."""
+    (tmp_path / "elsewhere_target.py").write_text(textwrap.dedent(ELSEWHERE))
+    monkeypatch.setenv("PYTHONPATH", os.pathsep.join(
+        [str(tmp_path)] + [p for p in sys.path if p]))
+    process = cache.build_elsewhere("elsewhere", 3.0, "elsewhere_target:build")
+    assert process is not None
+    cache.finish_elsewhere(process)
+    assert process.returncode == 0
+    loaded = cache.persistent_function("elsewhere", 3.0, lambda: pytest.fail("not loaded"))
+    assert float(loaded(0.7)) == pytest.approx(3.0 * np.sin(0.7) + 0.49, rel=1e-15)
+    assert cache.build_elsewhere("elsewhere", 3.0, "elsewhere_target:build") is None  # stored
+    monkeypatch.setenv("MHDSCRAM_CACHE", "0")
+    assert cache.build_elsewhere("elsewhere", 4.0, "elsewhere_target:build") is None  # off
+    assert not list(private_cache.glob("*.tmp"))
+
+
 def test_an_unwritable_cache_costs_only_speed(tmp_path, monkeypatch):
     blocker = tmp_path / "a-file"
     blocker.write_text("not a directory")

@@ -543,19 +543,29 @@ def solve(problem, objective=None, constraints=(), *, config: EngineConfig | Non
         formulation); the exact re-check uses it with ``formulation="exact"``
     """
     begin = time.perf_counter()
-    nlp, problem, objective, items, config = built_nlp(problem, objective, constraints, config)
-    built = time.perf_counter()
-    n = len(problem.machs)
-    x0, p0 = _x0(problem), _p0(problem, nlp.fixed_names)
-    restored = False
-    if not _evaluates(nlp, x0, p0) and config.choked_margin is not None:
-        x0, restored = _unchoked_start(problem, objective, constraints, config, x0, p0)
-    restarted = time.perf_counter()
-    x_opt, stats = _run(nlp, x0, p0, _bounds(nlp, problem, items))
+    problem = as_points(problem)
+    config = config or problem.config(formulation="smooth")
+    exact_config = replace(config, formulation="exact")
+    recheck_engine = cache.build_elsewhere(  # its compile beside the NLP's, if not stored
+        "engine", exact_config, "mhdscram.engine:packed_engine_function")
+    try:
+        nlp, problem, objective, items, config = built_nlp(problem, objective, constraints,
+                                                           config)
+        built = time.perf_counter()
+        x0, p0 = _x0(problem), _p0(problem, nlp.fixed_names)
+        restored = False
+        if not _evaluates(nlp, x0, p0) and config.choked_margin is not None:
+            x0, restored = _unchoked_start(problem, objective, constraints, config, x0, p0)
+        restarted = time.perf_counter()
+        x_opt, stats = _run(nlp, x0, p0, _bounds(nlp, problem, items))
+    except BaseException:
+        cache.finish_elsewhere(recheck_engine, stop=True)
+        raise
     solved = time.perf_counter()
+    cache.finish_elsewhere(recheck_engine)  # the re-check then loads its engine
+    n = len(problem.machs)
     with quiet():
         final = nlp.probe(x_opt, p0)
-    exact_config = replace(config, formulation="exact")
     weights = [float(w) for w in problem.weights]
     points = []
     for i, mach in enumerate(problem.machs):
