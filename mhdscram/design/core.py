@@ -15,8 +15,8 @@ A problem (:class:`~mhdscram.design.problem.Problem`, one flight Mach number, or
   size from the output registry (:mod:`mhdscram.registry`); a path constraint
   (``max_temperature`` ...) is two rows, its smallest and its largest value over the
   marched stations, each bounded like every station (the same feasible set as a row per
-  station: 4 rows instead of 400 to 800, an IPOPT iteration about a third cheaper and
-  fewer iterations, docs/performance.md; one row per station only to move a choked
+  station: 4 rows instead of 400 to 800, IPOPT's own work 3 ms an iteration instead of
+  18, and fewer iterations, docs/performance.md; one row per station only to move a choked
   start, :func:`_rows`); a Python constraint is divided by the power
   of ten of its value at the start;
 - the objective over the points, in epigraph form (minimise ``t`` subject to

@@ -71,7 +71,8 @@ class DesignVariable:
     def reference(self) -> float:
         """The scale IPOPT sees the variable in: ``scale`` if given, else the span of the
         bounds (every variable then spans 1, so IPOPT's L-BFGS starts from a Hessian
-        guess of the right shape: 14 instead of 28 iterations for the thesis base case),
+        guess of the right shape: with path constraints as two rows, 10 instead of 30
+        iterations for the thesis base case),
         else, for equal bounds, the input's typical size."""
         if self.scale is not None:
             return self.scale
