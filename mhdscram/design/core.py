@@ -3,16 +3,22 @@
 A problem (:class:`~mhdscram.design.problem.Problem`, one flight Mach number, or
 :class:`~mhdscram.design.problem.MultiPointProblem`, a schedule) becomes, for IPOPT:
 
-- decision variables ``x``: each design variable divided by its scale, declared once:
-  a *shared* variable takes one value at every point (hardware), a *point* variable one
-  value per point (what can be set in flight);
-- NLP parameters ``p``: the fixed design inputs and the point weights, so changing a
-  fixed value or a weight re-solves the same built NLP; variable and constraint bounds
-  are IPOPT's ``lbx``/``ubx``/``lbg``/``ubg``, re-set at every solve, never built in;
+- decision variables ``x``: each design variable divided by its scale (by default the
+  span of its bounds: :attr:`~mhdscram.design.problem.DesignVariable.reference`),
+  declared once: a *shared* variable takes one value at every point (hardware), a
+  *point* variable one value per point (what can be set in flight);
+- NLP parameters ``p``: the fixed design inputs, the point weights and the variables'
+  scales, so changing a fixed value, a weight or a bound re-solves the same built NLP;
+  variable and constraint bounds are IPOPT's ``lbx``/``ubx``/``lbg``/``ubg``, re-set at
+  every solve, never built in;
 - constraints ``g``: every point's named constraints, each divided by its reference
   size from the output registry (:mod:`mhdscram.registry`); a path constraint
-  (``max_temperature`` ...) is one row per marched station; a Python constraint is
-  divided by the power of ten of its value at the start;
+  (``max_temperature`` ...) is two rows, its smallest and its largest value over the
+  marched stations, each bounded like every station (the same feasible set as a row per
+  station: 4 rows instead of 400 to 800, IPOPT's own work 3 ms an iteration instead of
+  18, and fewer iterations, docs/performance.md; one row per station only to move a choked
+  start, :func:`_rows`); a Python constraint is divided by the power
+  of ten of its value at the start;
 - the objective over the points, in epigraph form (minimise ``t`` subject to
   ``t >= -sign * f``): ``aggregate="mean"`` uses the weighted mean of the points'
   objectives (one point: the objective itself), ``"worst"`` the worst point's (one
@@ -20,7 +26,9 @@ A problem (:class:`~mhdscram.design.problem.Problem`, one flight Mach number, or
   costs one engine evaluation and one forward Jacobian per point.
 
 The engine is the smooth formulation (``EngineConfig(formulation="smooth")``): every
-function IPOPT sees is twice differentiable; gradients and Jacobians are CasADi's AD
+output is twice differentiable, and so is every row IPOPT sees but where a path
+constraint's extreme moves from one station to the next (a kink of the size of the
+difference between neighbouring stations); gradients and Jacobians are CasADi's AD
 through the marches and the rootfinders; the Hessian is L-BFGS (an exact Hessian
 through the rootfinders costs more than it saves: docs/model-notes.md). After IPOPT,
 :func:`solve` clips the optimum into its bounds (IPOPT's bound slack leaves a variable up
@@ -51,7 +59,7 @@ from ..analysis import EngineResult, evaluate
 from ..config import EngineConfig
 from ..engine import engine_function
 from ..errors import InputError, MhdscramError
-from ..registry import DESIGN, OUTPUTS, PATH_CONSTRAINTS, reference
+from ..registry import DESIGN, INPUTS, OUTPUTS, PATH_CONSTRAINTS, reference
 from .problem import Bound, MultiPointProblem, Problem, ProblemError, per_point, resolve_callable
 
 ACTIVE_TOLERANCE = 1e-4
@@ -218,37 +226,45 @@ def cache_size() -> int:
 def _structure_key(problem: MultiPointProblem, objective, items, config):
     """What an NLP's structure depends on (not the start, bounds, weights or fixed values)."""
     return (tuple(float(m) for m in problem.machs), config,
-            tuple((v.name, v.reference) for v in problem.shared_variables),
-            tuple((v.name, v.reference) for v in problem.point_variables),
+            tuple(v.name for v in problem.shared_variables),
+            tuple(v.name for v in problem.point_variables),
             objective, problem.sense, problem.aggregate,
             tuple(b.name if isinstance(b, Bound) else b for b in items),
             problem.max_iter, problem.tolerance)
 
 
+def _variables(problem: MultiPointProblem) -> list:
+    """The design variable of each entry of ``x``: the shared ones, then each point's."""
+    return list(problem.shared_variables) + list(problem.point_variables) * len(problem.machs)
+
+
 def _point_design(x, p, problem, i, fixed_names):
+    """Point ``i``'s design inputs from ``x`` and ``p`` (``p`` ends with x's scales)."""
     ns, npv = len(problem.shared_variables), len(problem.point_variables)
+    first = len(fixed_names) + len(problem.machs)  # after the fixed inputs and the weights
+    scales = [p[first + j] for j in range(ns + len(problem.machs) * npv)]
     design = {k: p[j] for j, k in enumerate(fixed_names)}
-    design.update({v.name: x[j] * v.reference for j, v in enumerate(problem.shared_variables)})
-    design.update({v.name: x[ns + i * npv + j] * v.reference
+    design.update({v.name: x[j] * scales[j] for j, v in enumerate(problem.shared_variables)})
+    design.update({v.name: x[ns + i * npv + j] * scales[ns + i * npv + j]
                    for j, v in enumerate(problem.point_variables)})
     return design
 
 
 def _x0(problem: MultiPointProblem) -> list:
     """The start, clipped into the bounds, divided by the scales."""
-    def scaled(v, value):
-        return min(max(float(value), v.lower), v.upper) / v.reference
-
-    x0 = [scaled(v, v.initial) for v in problem.shared_variables]
+    starts = [v.initial for v in problem.shared_variables]
     for i in range(len(problem.machs)):
-        x0 += [scaled(v, per_point(v.initial, i)) for v in problem.point_variables]
-    return x0
+        starts += [per_point(v.initial, i) for v in problem.point_variables]
+    return [min(max(float(value), v.lower), v.upper) / v.reference
+            for v, value in zip(_variables(problem), starts)]
 
 
 def _p0(problem: MultiPointProblem, fixed_names) -> list:
+    """The NLP's parameters: the fixed inputs, the weights (their sum 1), x's scales."""
     fixed = problem.fixed_design()
     total = float(sum(problem.weights))
-    return [fixed[k] for k in fixed_names] + [w / total for w in problem.weights]
+    return ([fixed[k] for k in fixed_names] + [w / total for w in problem.weights]
+            + [v.reference for v in _variables(problem)])
 
 
 def _build(problem: MultiPointProblem, objective, items, config: EngineConfig) -> Nlp:
@@ -256,13 +272,13 @@ def _build(problem: MultiPointProblem, objective, items, config: EngineConfig) -
     n = len(problem.machs)
     ns, npv = len(problem.shared_variables), len(problem.point_variables)
     x = ca.MX.sym("x", ns + n * npv)
-    p = ca.MX.sym("p", len(fixed_names) + n)
+    p = ca.MX.sym("p", len(fixed_names) + n + ns + n * npv)
     goals, rows = [], []
     for i, mach in enumerate(problem.machs):
         design = _point_design(x, p, problem, i, fixed_names)
         outputs = point_engine(mach, config).call({k: design[k] for k in DESIGN})
         goals.append(_checked(objective, outputs, design, f"objective.{problem.sense}"))
-        rows.append([ca.vec(_checked(b, outputs, design, f"constraints.{_name(b)}"))
+        rows.append([_rows(b, _checked(b, outputs, design, f"constraints.{_name(b)}"), config)
                      for b in items])
     probe = ca.Function("design_probe", [x, p], goals + [r for point in rows for r in point])
     with quiet():
@@ -291,12 +307,32 @@ def _build(problem: MultiPointProblem, objective, items, config: EngineConfig) -
                [[r.numel() for r in point] for point in rows], goal_scale, fixed_names)
 
 
+def _rows(item, value, config: EngineConfig):
+    """A constraint's rows in the NLP: a path constraint's two extremes over the stations
+    (``lower <= every station <= upper`` holds exactly when both meet both bounds), or,
+    in the unguarded model that moves a choked start (``choked_margin=None``), every
+    station: past the sonic point the floored stations' Mach numbers hardly move with
+    the design, so the smallest alone gives IPOPT no way out, while the rows of every
+    station upstream do. Any other constraint: its value, as a column."""
+    value = ca.vec(value)
+    if _kind(item) != "path" or config.choked_margin is None:
+        return value
+    return ca.vertcat(ca.mmin(value), ca.mmax(value))
+
+
 def ipopt(name: str, nlp: dict, max_iter: int, tolerance: float) -> ca.Function:
-    """IPOPT as every mhdscram NLP uses it: L-BFGS Hessian, silent, the problem's limits."""
+    """IPOPT as every mhdscram NLP uses it: L-BFGS Hessian, silent, the problem's limits.
+
+    Only the derivatives IPOPT uses are built: the constraint Jacobian (forward mode, a
+    few variables) and the objective's gradient. CasADi would also build, by default, the
+    gradient of the Lagrangian in the parameters (reverse mode through every march, to
+    report the multipliers ``lam_p``, which nothing here reads): with an empty cache its
+    compile cost 10 of the 26 s of a first ``mhdscram optimise`` (docs/performance.md).
+    """
     return ca.nlpsol(name, "ipopt", nlp, {
         "ipopt.hessian_approximation": "limited-memory", "ipopt.print_level": 0,
         "ipopt.max_iter": max_iter, "ipopt.tol": tolerance, "ipopt.sb": "yes",
-        "print_time": False})
+        "print_time": False, "calc_lam_p": False, "no_nlp_grad": True})
 
 
 def built_nlp(problem, objective=None, constraints=(), config: EngineConfig | None = None):
@@ -507,30 +543,29 @@ def solve(problem, objective=None, constraints=(), *, config: EngineConfig | Non
         formulation); the exact re-check uses it with ``formulation="exact"``
     """
     begin = time.perf_counter()
-    nlp, problem, objective, items, config = built_nlp(problem, objective, constraints, config)
-    built = time.perf_counter()
-    n = len(problem.machs)
-    lbg, ubg = [0.0] * (n if problem.aggregate == "worst" else 1), []
-    ubg = [np.inf] * len(lbg)
-    for i in range(n):
-        for b, size, s in zip(items, nlp.sizes[i], nlp.scales):
-            lower, upper = per_point(b.lower, i), per_point(b.upper, i)
-            lbg += [(-np.inf if lower is None else lower / s)] * size
-            ubg += [(np.inf if upper is None else upper / s)] * size
-    variables = problem.shared_variables + problem.point_variables * n
-    lower = np.array([v.lower / v.reference for v in variables])
-    upper = np.array([v.upper / v.reference for v in variables])
-    x0, p0 = _x0(problem), _p0(problem, nlp.fixed_names)
-    bounds = (lower, upper, lbg, ubg)
-    restored = False
-    if not _evaluates(nlp, x0, p0) and config.choked_margin is not None:
-        x0, restored = _unchoked_start(problem, objective, constraints, config, x0, p0, bounds)
-    restarted = time.perf_counter()
-    x_opt, stats = _run(nlp, x0, p0, bounds)
+    problem = as_points(problem)
+    config = config or problem.config(formulation="smooth")
+    exact_config = replace(config, formulation="exact")
+    recheck_engine = cache.build_elsewhere(  # its compile beside the NLP's, if not stored
+        "engine", exact_config, "mhdscram.engine:packed_engine_function")
+    try:
+        nlp, problem, objective, items, config = built_nlp(problem, objective, constraints,
+                                                           config)
+        built = time.perf_counter()
+        x0, p0 = _x0(problem), _p0(problem, nlp.fixed_names)
+        restored = False
+        if not _evaluates(nlp, x0, p0) and config.choked_margin is not None:
+            x0, restored = _unchoked_start(problem, objective, constraints, config, x0, p0)
+        restarted = time.perf_counter()
+        x_opt, stats = _run(nlp, x0, p0, _bounds(nlp, problem, items))
+    except BaseException:
+        cache.finish_elsewhere(recheck_engine, stop=True)
+        raise
     solved = time.perf_counter()
+    cache.finish_elsewhere(recheck_engine)  # the re-check then loads its engine
+    n = len(problem.machs)
     with quiet():
         final = nlp.probe(x_opt, p0)
-    exact_config = replace(config, formulation="exact")
     weights = [float(w) for w in problem.weights]
     points = []
     for i, mach in enumerate(problem.machs):
@@ -566,6 +601,23 @@ def solve(problem, objective=None, constraints=(), *, config: EngineConfig | Non
         restored_start=restored)
 
 
+def _bounds(nlp, problem, items, scales=None):
+    """(lbx, ubx, lbg, ubg) of a built NLP for the problem's bounds, scaled as IPOPT sees
+    them (the variables by ``scales``, default their references)."""
+    n = len(problem.machs)
+    lbg = [0.0] * (n if problem.aggregate == "worst" else 1)
+    ubg = [np.inf] * len(lbg)
+    for i in range(n):
+        for b, size, s in zip(items, nlp.sizes[i], nlp.scales):
+            lower, upper = per_point(b.lower, i), per_point(b.upper, i)
+            lbg += [(-np.inf if lower is None else lower / s)] * size
+            ubg += [(np.inf if upper is None else upper / s)] * size
+    variables = _variables(problem)
+    scales = np.array([v.reference for v in variables]) if scales is None else scales
+    return (np.array([v.lower for v in variables]) / scales,
+            np.array([v.upper for v in variables]) / scales, lbg, ubg)
+
+
 def _run(nlp, x0, p0, bounds):
     """IPOPT from x0: (the optimum clipped into its bounds, IPOPT's stats)."""
     lower, upper, lbg, ubg = bounds
@@ -584,15 +636,27 @@ def _evaluates(nlp, x, p) -> bool:
     return all(np.all(np.isfinite(as_array(v))) for v in values)
 
 
-def _unchoked_start(problem, objective, constraints, config, x0, p0, bounds):
+def _unchoked_start(problem, objective, constraints, config, x0, p0):
     """(a start the guarded model can evaluate, whether it moved) for a start that has
     choked. The same problem is solved first without the NaN guard (``choked_margin=None``):
     there the floored numbers past the sonic point violate the Mach-number constraints,
     so IPOPT moves out of the choked region; its end point starts the guarded solve if the
     guarded model evaluates there. Otherwise the start stays as given, and IPOPT reports
-    the invalid number it meets there."""
-    free, *_ = built_nlp(problem, objective, constraints, replace(config, choked_margin=None))
-    x_free, _ = _run(free, x0, p0, bounds)
+    the invalid number it meets there.
+
+    This solve sees each variable in the input's typical size (``scale`` if given, else
+    the registry's), not its span: from the choked M8 start of the robustness tests the
+    span-scaled solve stalls in the choked region (200 iterations), the typical-size one
+    leaves it. The scales are NLP parameters, so it is the same built NLP either way."""
+    free, _, _, items, _ = built_nlp(problem, objective, constraints,
+                                     replace(config, choked_margin=None))
+    variables = _variables(problem)
+    typical = np.array([v.scale or INPUTS[v.name].scale for v in variables])
+    span = np.array([v.reference for v in variables])
+    p_free = list(p0[:len(p0) - len(variables)]) + list(typical)
+    x_free, _ = _run(free, np.asarray(x0) * span / typical, p_free,
+                     _bounds(free, problem, items, typical))
+    x_free = x_free * typical / span
     guarded, *_ = built_nlp(problem, objective, constraints, config)
     if _evaluates(guarded, x_free, p0):
         return list(x_free), True
