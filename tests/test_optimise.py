@@ -4,6 +4,7 @@ custom objectives, the shipped designs and the command line's files and exit cod
 import itertools
 import json
 import pathlib
+from dataclasses import replace
 
 import casadi as ca
 import numpy as np
@@ -171,3 +172,21 @@ def test_cli_exits_2_when_the_exact_model_rejects_the_optimum(tmp_path, capsys, 
     monkeypatch.setattr(core, "recheck", lambda mach, design, config: (None, "it chokes"))
     assert main(["optimise", "-o", str(tmp_path)]) == 2
     assert "exact model rejects the design" in capsys.readouterr().err
+
+
+def test_a_choked_start_retreats_toward_the_base_case(problem):
+    """The last resort for a choked start: the first point on the way to the thesis' base
+    case (0.5 T, eta 1.6, theta_M 0) where the guarded model runs. Thesis gas at M8 chokes
+    at 2.4 T with theta_M = 0 (tests/test_robust_optimise.py)."""
+    m8 = replace(problem, mach=8.0).as_points()
+    nlp = core.built_nlp(m8)[0]
+    p0 = core._p0(m8, nlp.fixed_names)
+    span = np.array([v.reference for v in core._variables(m8)])  # theta_M, B, eta
+    choked, base = np.array([0.0, 2.4, 1.6]) / span, np.array([0.0, 0.5, 1.6]) / span
+    assert not core._evaluates(nlp, choked, p0)
+    x, moved = core._toward_base_case(nlp, m8, choked, p0)
+    t = (np.asarray(x) - choked)[1] / (base - choked)[1]
+    assert moved and core._evaluates(nlp, x, p0)
+    assert np.allclose(x, choked + t * (base - choked)) and t in core.RETREAT
+    earlier = [s for s in core.RETREAT if s < t]
+    assert not any(core._evaluates(nlp, choked + s * (base - choked), p0) for s in earlier)

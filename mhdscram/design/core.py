@@ -59,7 +59,7 @@ from ..analysis import EngineResult, evaluate
 from ..config import EngineConfig
 from ..engine import engine_function
 from ..errors import InputError, MhdscramError
-from ..registry import DESIGN, INPUTS, OUTPUTS, PATH_CONSTRAINTS, reference
+from ..registry import BASE_CASE, DESIGN, INPUTS, OUTPUTS, PATH_CONSTRAINTS, reference
 from .problem import Bound, MultiPointProblem, Problem, ProblemError, per_point, resolve_callable
 
 ACTIVE_TOLERANCE = 1e-4
@@ -641,8 +641,9 @@ def _unchoked_start(problem, objective, constraints, config, x0, p0):
     choked. The same problem is solved first without the NaN guard (``choked_margin=None``):
     there the floored numbers past the sonic point violate the Mach-number constraints,
     so IPOPT moves out of the choked region; its end point starts the guarded solve if the
-    guarded model evaluates there. Otherwise the start stays as given, and IPOPT reports
-    the invalid number it meets there.
+    guarded model evaluates there. Otherwise the start is moved toward the thesis' base
+    case (:func:`_toward_base_case`); where that fails too, it stays as given and IPOPT
+    reports the invalid number it meets there.
 
     This solve sees each variable in the input's typical size (``scale`` if given, else
     the registry's), not its span: from the choked M8 start of the robustness tests the
@@ -660,7 +661,31 @@ def _unchoked_start(problem, objective, constraints, config, x0, p0):
     guarded, *_ = built_nlp(problem, objective, constraints, config)
     if _evaluates(guarded, x_free, p0):
         return list(x_free), True
-    return x0, False
+    return _toward_base_case(guarded, problem, x0, p0)
+
+
+RETREAT = (0.125, 0.25, 0.5, 0.75, 1.0)
+"""Fractions of the way from a choked start to the thesis' base case that
+:func:`_toward_base_case` tries, nearest the start first."""
+
+
+def _toward_base_case(guarded, problem, x0, p0):
+    """(the first point on the segment from ``x0`` to the thesis' base case, clipped to the
+    bounds, where the guarded model evaluates; True) or (``x0``, False) when none does.
+
+    The fallback when the unguarded solve cannot leave the choked region (its own march
+    may also fail there: a strong field over a long, narrow generator). The base case
+    (section 5: 0.5 T, eta 1.6, an open generator) runs unchoked over the thesis' Mach
+    range, and the field, the load factor and the channel's length and angle are what
+    choke a generator, so the segment leads out of the choked region."""
+    x0 = np.asarray(x0, dtype=float)
+    base = np.array([min(max(BASE_CASE[v.name], v.lower), v.upper) / v.reference
+                     for v in _variables(problem)])
+    for t in RETREAT:
+        x = x0 + t * (base - x0)
+        if _evaluates(guarded, x, p0):
+            return list(x), True
+    return list(x0), False
 
 
 def solve_sweep(problems: Iterable, *, start: dict | None = None, warm_start: bool = True,
