@@ -194,6 +194,13 @@ def test_a_constraint_the_exact_model_violates_is_flagged():
     args = ("path", None, 3500.0, np.array([3499.0, 3500.0]))
     assert core.constraint_report(bound, *args, hot, {}, 1000.0)["satisfied_exact"] is False
     assert core.constraint_report(bound, *args, cool, {}, 1000.0)["satisfied_exact"] is True
+    # a large bound is met to SMOOTH_GAP of itself: 95 MW at 2.3 kW short (a front point)
+    power = Bound("electric_power", lower=94.868e6)
+    at = ("scalar", 94.868e6, None, np.array([94.868e6]))
+    short = SimpleNamespace(electric_power=94.8657e6)
+    assert core.constraint_report(power, *at, short, {}, 1e6)["satisfied_exact"] is True
+    far = SimpleNamespace(electric_power=94.868e6 * (1 - 2 * core.SMOOTH_GAP))
+    assert core.constraint_report(power, *at, far, {}, 1e6)["satisfied_exact"] is False
     report = core.constraint_report(bound, *args, hot, {}, 1000.0)
     point = core.PointResult(12.0, 1.0, {}, 1.0, 1.0, [report], engine=None, exact_error="x")
     result = core.DesignResult("p", True, "Solve_Succeeded", "isp", "maximize", "mean", 1.0,

@@ -157,6 +157,7 @@ def test_cli_exits_2_when_the_exact_model_violates_a_constraint(tmp_path, capsys
     from mhdscram.design import core
 
     monkeypatch.setattr(core, "EXACT_TOLERANCE", -0.01)  # demand 10 K inside 3500 K
+    monkeypatch.setattr(core, "SMOOTH_GAP", -0.01)
     assert main(["optimise", "-o", str(tmp_path)]) == 2
     captured = capsys.readouterr()
     assert "infeasible in the exact model: max_temperature" in captured.err

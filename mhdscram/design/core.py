@@ -66,7 +66,12 @@ ACTIVE_TOLERANCE = 1e-4
 """A constraint or bound is active when within this fraction of its scale of the limit."""
 EXACT_TOLERANCE = 1e-3
 """The exact model satisfies a bound when within this fraction of its scale (1 K for
-temperatures): the smooth model's softened kinks move a limited optimum by up to ~0.4 K."""
+temperatures, 1 kW for power): the smooth model's softened kinks move a limited optimum
+by up to ~0.4 K."""
+SMOOTH_GAP = 5e-4
+"""...or within this fraction of the bound itself, when that is larger: the smooth and the
+exact model differ by up to 4.5e-4 relative at a fixed design (docs/model-notes.md), so a
+95 MW bound met by the smooth model can be 2.3 kW short in the exact one."""
 AGGREGATES = ("mean", "worst")
 
 
@@ -763,6 +768,11 @@ def extremum(lower, upper, values):
     return float(values[0]) if values.size == 1 else float(np.min(values))
 
 
+def exact_allowance(limit: float, scale: float) -> float:
+    """How far the exact model may lie beyond a bound ``limit`` it still meets."""
+    return max(EXACT_TOLERANCE * scale, SMOOTH_GAP * abs(limit))
+
+
 def constraint_report(item, kind, lower, upper, values, exact, design, scale):
     """A constraint's value (smooth model), exact value, bounds, activity and whether the
     exact model meets it, as plain data."""
@@ -771,8 +781,8 @@ def constraint_report(item, kind, lower, upper, values, exact, design, scale):
     active = any(limit is not None and abs(value - limit) <= ACTIVE_TOLERANCE * scale
                  for limit in (lower, upper))
     satisfied = None if exact_value_ is None else bool(
-        (lower is None or exact_value_ >= lower - EXACT_TOLERANCE * scale)
-        and (upper is None or exact_value_ <= upper + EXACT_TOLERANCE * scale))
+        (lower is None or exact_value_ >= lower - exact_allowance(lower, scale))
+        and (upper is None or exact_value_ <= upper + exact_allowance(upper, scale)))
     return {"name": _name(item), "kind": kind, "value": value, "value_exact": exact_value_,
             "lower": lower, "upper": upper, "active": bool(active),
             "satisfied_exact": satisfied}
