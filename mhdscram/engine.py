@@ -45,12 +45,15 @@ PROFILE_FIELDS = ("x", "mach", "pressure", "temperature", "velocity", "area")
 FORCES = ("inlet", "mixer", "combustor", "generator", "nozzle_closed", "nozzle_open")
 INJECTION_GUESS = 500.0
 """Start of the fuel injection total temperature for the balance [K]."""
-PRE_ITERATIONS = 2
-"""Plain fixed-point passes before the balance's Newton solve: the cascade is a strong
-contraction (|dT_fB/dT_f| < 0.2 over M8-M16), so two passes put Newton within a step
-of the root and halve the cost of an evaluation (benchmarks/bench_evaluate.py). Newton
-then stops at a residual of 1e-6 K or a step of 1e-4 K (the thesis stops at 1e-3
-relative), two iterations in practice."""
+BALANCE_ROUNDS = 2
+"""Rounds of two fixed-point passes and Aitken's extrapolation that solve the thermal
+balance. The cascade is a strong contraction (|dT_fB/dT_f| < 0.2 over M8-M16), so each
+round squares the error: from the 500 K start the second round lands within 1e-6 K of
+the root (docs/performance.md), tighter than the thesis' 1e-3 relative stop."""
+BALANCE_TOLERANCE = 1e-3
+"""Largest thermal-balance residual |T_f - T_fB| [K] an evaluation accepts: the
+rounds converge to 1e-6 K, so more means the fixed point failed (the flow choked, a
+non-finite pass); the outputs are then NaN, as a failed solve."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -65,6 +68,8 @@ class Flowpath:
     cooling: CoolingResult
     nozzle: NozzleResult | None
     design: dict
+    fuel_temperature: object
+    """The fuel injection total temperature T_f the hot section was marched with [K]."""
 
 
 def _radians(design):
@@ -125,10 +130,21 @@ def _balance_residual(config: EngineConfig, x, p):
     return x[0] - cooling.injection_temperature / 1000.0
 
 
-def _balance_solver(config: EngineConfig) -> nx.ImplicitSolver:
+def _balance_root(config: EngineConfig) -> nx.ImplicitSolver:
+    """The balance as an implicit function of the design and the inlet exit: it takes the
+    converged fixed point as its root and supplies the implicit-function derivative."""
     return nx.ImplicitSolver("thermal_balance", partial(_balance_residual, config), nx=1,
-                             np_=len(DESIGN) + len(ENTRY) + 1, tolerance=1e-9,
-                             step_tolerance=1e-7, symbol=ca.MX)
+                             np_=len(DESIGN) + len(ENTRY) + 1, symbol=ca.MX, max_iter=0)
+
+
+def balance_fixed_point(cascade, start=INJECTION_GUESS, rounds=BALANCE_ROUNDS):
+    """T_f = T_fB(T_f) (section 4.5) by ``rounds`` of two passes of ``cascade`` (T_f -> the
+    cooling's injection temperature) and Aitken's extrapolation (:func:`numerics.aitken`)."""
+    x = start
+    for _ in range(rounds):
+        x1 = cascade(x)
+        x = nx.aitken(x, x1, cascade(x1))
+    return x
 
 
 def inlet_for(mach, config: EngineConfig):
@@ -141,12 +157,11 @@ def flowpath(mach, design: dict, config: EngineConfig = EngineConfig()) -> Flowp
     """The whole engine for one design: floats in, floats out; MX in, MX out."""
     flight, intake = inlet_for(mach, config)
     entry, air_flow = intake.exit, intake.mass_flow
-    solver = nx.cached_solver("thermal_balance", config, lambda: _balance_solver(config))
-    guess = INJECTION_GUESS
-    for _ in range(PRE_ITERATIONS):
-        guess = hot_section(entry, air_flow, design, guess, config)[3].injection_temperature
-    (t_inject,) = solver([guess / 1000.0], [design[k] for k in DESIGN]
-                         + [getattr(entry, k) for k in ENTRY] + [air_flow])
+    root = nx.cached_solver("thermal_balance", config, lambda: _balance_root(config))
+    start = balance_fixed_point(
+        lambda t: hot_section(entry, air_flow, design, t, config)[3].injection_temperature)
+    (t_inject,) = root([start / 1000.0], [design[k] for k in DESIGN]
+                       + [getattr(entry, k) for k in ENTRY] + [air_flow])
     mixed, burner, gen, cooling = hot_section(entry, air_flow, design, 1000.0 * t_inject, config)
     theta_b, theta_m = _radians(design)
     exhaust = nozzle(gen.outflow, mass_flow=mixed.mass_flow,
@@ -154,7 +169,8 @@ def flowpath(mach, design: dict, config: EngineConfig = EngineConfig()) -> Flowp
                                                         design["combustor_length"],
                                                         design["generator_length"]),
                      freestream=flight, config=config)
-    return Flowpath(flight, intake, mixed, burner, gen, cooling, exhaust, design)
+    return Flowpath(flight, intake, mixed, burner, gen, cooling, exhaust, design,
+                    1000.0 * t_inject)
 
 
 def _station(state: FlowState) -> dict:
@@ -212,7 +228,9 @@ def outputs(path: Flowpath, config: EngineConfig) -> dict:
         for name, value in _station(state).items():
             out[f"{station}.{name}"] = value if value is not None else 0.0
     out.update(_profiles(path, config))
-    return out
+    out["balance_residual"] = path.cooling.injection_temperature - path.fuel_temperature
+    failed = nx.where(nx.fabs(out["balance_residual"]) <= BALANCE_TOLERANCE, 0.0, math.nan)
+    return {name: value + failed for name, value in out.items()}
 
 
 def _electrodynamics(path: Flowpath, gen: FlowState, config: EngineConfig) -> dict:

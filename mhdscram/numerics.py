@@ -148,6 +148,20 @@ def newton(residual: Callable, derivative: Callable, x0, iterations: int):
     return x
 
 
+def aitken(x0, x1, x2, max_slope=0.5):
+    """Aitken's delta-squared extrapolation of a contraction's iterates x0, x1 = g(x0),
+    x2 = g(x1) to its fixed point: x2 - (x2 - x1)^2 / (x2 - 2 x1 + x0), written with the
+    slope s = (x2 - x1) / (x1 - x0) (~ g') as x2 + s / (1 - s) (x2 - x1). s is clipped to
+    +-``max_slope`` (and 0 where x1 = x0) so that rounding in converged iterates cannot
+    throw the extrapolation far. Near the root the error e of x0 becomes about
+    g'' e^2 / (2 (1 - g')): one extrapolation per two passes squares it."""
+    d1, d2 = x1 - x0, x2 - x1
+    moved = fabs(d1) > 0.0
+    slope = where(moved, d2 / where(moved, d1, 1.0), 0.0)
+    slope = fmin(fmax(slope, -max_slope), max_slope)
+    return x2 + slope / (1.0 - slope) * d2
+
+
 def fails(ok) -> bool:
     """True where a numeric check ``ok`` is false (anywhere, for arrays).
 
@@ -200,6 +214,11 @@ class ImplicitSolver:
     step_tolerance : float, optional
         Also stop when a Newton step is smaller than this (saves the last
         iteration's Jacobian when the residual is expensive).
+    max_iter : int
+        Newton iterations allowed. ``max_iter=0`` takes the start as the root (no
+        iteration, no check): for a start already converged by another method, the
+        solver then only supplies the implicit-function derivative there,
+        dx/dp = -(dr/dx)^-1 dr/dp, exact up to terms of the order of the residual.
     """
 
     def __init__(self, name: str, residual: Callable, nx: int, np_: int,
@@ -210,7 +229,7 @@ class ImplicitSolver:
         g = ca.Function(f"{name}_residual", [x, p], [residual(x, p)])
         self.name = name
         self.nx = nx
-        options = {"abstol": tolerance, "max_iter": max_iter, "error_on_fail": True}
+        options = {"abstol": tolerance, "max_iter": max_iter, "error_on_fail": max_iter > 0}
         if step_tolerance is not None:  # also stop once a Newton step is this small
             options["abstolStep"] = step_tolerance
         self.function = ca.rootfinder(name, "newton", g, options)
