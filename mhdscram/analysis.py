@@ -153,22 +153,35 @@ def _check_inputs(mach, design: dict, config: EngineConfig):
             raise InputError(name, f"must be below config.max_angle_deg = {config.max_angle_deg:g}")
 
 
-def _call(function, mach, design: dict) -> dict | None:
-    """Numeric call of a packed engine function; None if a solver inside failed.
+def _call(function, mach, design: dict) -> tuple[dict | None, bool]:
+    """Numeric call of a packed engine function: (outputs by name, whether they hold):
+    they do where every output is finite and the thermal balance converged
+    (|``balance_residual``| <= :data:`~mhdscram.engine.BALANCE_TOLERANCE`); (None,
+    False) if a solver inside failed.
 
     CasADi reports a failed inner solve on its output streams; the failure is
-    diagnosed and reported here instead, so those reports are captured.
+    diagnosed and reported here instead, so those reports are captured. The call
+    reads its inputs from and writes its outputs to numpy arrays in place
+    (``Function.buffer``), with no conversion to and from CasADi matrices.
     """
     packed, names, offsets = function
+    inputs = [np.array([mach], dtype=float)] + [np.array([design[k]], dtype=float)
+                                                for k in eng.DESIGN]
+    values = np.empty(offsets[-1])
+    buffer, run = packed.buffer()
+    for i, value in enumerate(inputs):
+        buffer.set_arg(i, memoryview(value))
+    buffer.set_res(0, memoryview(values))
     try:
         with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
-            values = packed(mach, *[float(design[k]) for k in eng.DESIGN]).full().ravel()
+            run()
     except RuntimeError:
-        return None
-    if not np.all(np.isfinite(values)):
-        return None
-    return {name: (float(values[a]) if b - a == 1 else values[a:b])
-            for name, a, b in zip(names, offsets[:-1], offsets[1:])}
+        return None, False
+    return ({name: (float(values[a]) if b - a == 1 else values[a:b])
+             for name, a, b in zip(names, offsets[:-1], offsets[1:])},
+            bool(np.all(np.isfinite(values))
+                 and abs(values[offsets[names.index("balance_residual")]])
+                 <= eng.BALANCE_TOLERANCE))
 
 
 def _first_bad(x, mach, temperature, limit):
@@ -248,6 +261,16 @@ def _choke_point(out, geo, component, limit):
     return float(x[np.argmax(below)]) if below.any() else None
 
 
+def _profile_choke(out, geo, limits):
+    """(component, x [m], reason) of the first profile station below its duct's Mach
+    limit, combustor first; None if there is none."""
+    for component in ("combustor", "generator"):
+        x = _choke_point(out, geo, component, limits[component])
+        if x is not None:
+            return component, x, f"the flow chokes (M < {limits[component]:g})"
+    return None
+
+
 ANGLE = {"combustor": "combustor_angle_deg", "generator": "generator_angle_deg"}
 
 
@@ -267,19 +290,14 @@ def _solve_with_choke_rule(mach, design, config, function):
     lengths = {"combustor": geo.combustor_length, "generator": geo.generator_length}
     furthest, stalls = {}, {}
     while True:
-        out = _call(function, mach, design)
-        if out is None:
-            component, x, reason = _diagnose(mach, design, config, limits)
-            if component not in ANGLE:
-                raise ModelLimitError(component, f"x = {x:.4f} m from its entry", reason)
-        else:
-            for component in ("combustor", "generator"):
-                x = _choke_point(out, geo, component, limits[component])
-                if x is not None:
-                    reason = f"the flow chokes (M < {limits[component]:g})"
-                    break
-            else:
-                return out, design
+        out, holds = _call(function, mach, design)
+        found = _profile_choke(out, geo, limits) if holds else _diagnose(mach, design, config,
+                                                                         limits)
+        if found is None:
+            return out, design
+        component, x, reason = found
+        if component not in ANGLE:
+            raise ModelLimitError(component, f"x = {x:.4f} m from its entry", reason)
         if x > furthest.get(component, -1.0) + 0.01 * lengths[component]:
             furthest[component], stalls[component] = x, 0
         else:
@@ -331,8 +349,8 @@ def evaluate(mach, *, magnetic_field=0.5, load_factor=1.6, conductivity=100.0,
     if choke_rule:
         out, design = _solve_with_choke_rule(float(mach), design, config, function)
     else:
-        out = _call(function, float(mach), design)
-        if out is None:
+        out, holds = _call(function, float(mach), design)
+        if not holds:
             component, x, reason = _diagnose(float(mach), design, config,
                                              {"combustor": 1.0, "generator": 1.0})
             raise ModelLimitError(component, f"x = {x:.4f} m from its entry", reason)

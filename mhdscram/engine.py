@@ -51,9 +51,10 @@ balance. The cascade is a strong contraction (|dT_fB/dT_f| < 0.2 over M8-M16), s
 round squares the error: from the 500 K start the second round lands within 1e-6 K of
 the root (docs/performance.md), tighter than the thesis' 1e-3 relative stop."""
 BALANCE_TOLERANCE = 1e-3
-"""Largest thermal-balance residual |T_f - T_fB| [K] an evaluation accepts: the
-rounds converge to 1e-6 K, so more means the fixed point failed (the flow choked, a
-non-finite pass); the outputs are then NaN, as a failed solve."""
+"""Largest thermal-balance residual |T_fB(T_f) - T_f| [K] (output ``balance_residual``)
+of a converged balance: the rounds reach 1e-6 K where the flow is unchoked; more means
+the fixed point failed (in practice: a choked exact march, whose numbers mean nothing).
+:func:`mhdscram.evaluate` reports it as a model limit."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -229,8 +230,7 @@ def outputs(path: Flowpath, config: EngineConfig) -> dict:
             out[f"{station}.{name}"] = value if value is not None else 0.0
     out.update(_profiles(path, config))
     out["balance_residual"] = path.cooling.injection_temperature - path.fuel_temperature
-    failed = nx.where(nx.fabs(out["balance_residual"]) <= BALANCE_TOLERANCE, 0.0, math.nan)
-    return {name: value + failed for name, value in out.items()}
+    return out
 
 
 def _electrodynamics(path: Flowpath, gen: FlowState, config: EngineConfig) -> dict:

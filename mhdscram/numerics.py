@@ -148,7 +148,7 @@ def newton(residual: Callable, derivative: Callable, x0, iterations: int):
     return x
 
 
-def aitken(x0, x1, x2, max_slope=0.5):
+def aitken(x0, x1, x2, max_slope=0.9):
     """Aitken's delta-squared extrapolation of a contraction's iterates x0, x1 = g(x0),
     x2 = g(x1) to its fixed point: x2 - (x2 - x1)^2 / (x2 - 2 x1 + x0), written with the
     slope s = (x2 - x1) / (x1 - x0) (~ g') as x2 + s / (1 - s) (x2 - x1). s is clipped to

@@ -194,7 +194,10 @@ def _rk4_step(name, rhs, n_param, sonic_floor, compile_step=False):
     k2 = f(y + 0.5 * h * k1)
     k3 = f(y + 0.5 * h * k2)
     k4 = f(y + h * k3)
-    y_next = y + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+    # one node per distinct subexpression: the gas' properties are written once per use
+    # (cp in gamma, in dh/dT, in the wall heat, ...); the C compiler merges repeated
+    # arithmetic itself but not repeated sin, atan, sqrt, which the plume match is full of
+    y_next = ca.cse(y + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4))
     try:
         return ca.Function(f"{name}_rk4", [y, h, p], [y_next], _jit_options(compile_step))
     except RuntimeError:  # the compiler failed (or a Ctrl-C stopped it): the virtual
