@@ -119,6 +119,40 @@ def test_total_isp_gradient_matches_finite_differences(formulation):
         assert analytic[i] == pytest.approx(numeric, rel=1e-5), DESIGN[i]
 
 
+@pytest.mark.parametrize("mach, kw", [(8.0, {}), (12.0, {"load_factor": 3.0}),
+                                      (16.0, {"magnetic_field": 1.0})])
+def test_thermal_balance_converges_far_below_the_thesis_stop(mach, kw):
+    r = ms.evaluate(mach, **kw)
+    out = engine_function(mach).call({k: getattr(r, k) for k in DESIGN})
+    # two rounds of passes and Aitken's extrapolation: 1e-6 K, the thesis stops at 1e-3 T
+    assert abs(float(out["balance_residual"])) < 1e-6
+
+
+def test_every_input_derivative_matches_central_differences():
+    """Through the balance's implicit derivative at its converged fixed point: exact
+    up to terms of the order of the residual (1e-6 K), so to 1e-6 relative here."""
+    f = engine_function(config=EngineConfig())
+    x = ca.MX.sym("x", 1 + len(DESIGN))
+    outs = f(*[x[i] for i in range(1 + len(DESIGN))])
+    names = ("total_isp", "fuel_injection_temperature", "electric_power")
+    y = ca.vertcat(*[outs[f.index_out(n)] for n in names])
+    jac = ca.Function("j", [x], [ca.jacobian(y, x)])
+    value = ca.Function("v", [x], [y])
+    x0 = np.array([11.0] + [dict(BASE_CASE, generator_angle_deg=1.0, magnetic_field=0.8,
+                                 combustor_angle_deg=0.5)[k] for k in DESIGN])
+    analytic = np.array(jac(x0))
+    for i, name in enumerate(("mach",) + DESIGN):
+        # the seed enters every Isp as 1 / (fuel + Y / (1 - Y) mdot): curved on the scale
+        # of the fuel's mass fraction (0.03), so its difference step is smaller
+        h = 1e-6 if name == "seed_mass_fraction" else 1e-4 * max(abs(x0[i]), 1.0)
+        step = np.zeros_like(x0)
+        step[i] = h
+        numeric = (np.array(value(x0 + step)) - np.array(value(x0 - step))).ravel() / (2 * h)
+        for k, out in enumerate(names):
+            scale = max(abs(numeric[k]), 1e-3 * np.max(np.abs(analytic[k])))
+            assert abs(analytic[k, i] - numeric[k]) <= 1e-6 * scale + 1e-9, (name, out)
+
+
 def test_float_path_equals_the_casadi_function():
     design = dict(BASE_CASE, magnetic_field=1.1, generator_angle_deg=1.5)
     floats = outputs(flowpath(11.0, design), EngineConfig())

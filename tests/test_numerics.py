@@ -63,6 +63,37 @@ def test_implicit_solver_on_floats_arrays_and_mx_with_derivatives():
     assert float(dfun(8.0)) == pytest.approx(1.0 / 12.0, rel=1e-10)
 
 
+def test_aitken_is_exact_for_a_linear_contraction_and_squares_the_error():
+    def g(x):
+        return 2.0 - 0.3 * x  # fixed point 2 / 1.3
+    x0 = 10.0
+    assert float(nx.aitken(x0, g(x0), g(g(x0)))) == pytest.approx(2.0 / 1.3, rel=1e-15)
+    root = np.sqrt(2.0)
+
+    def h(x):
+        return x - 0.25 * (x**2 - 2.0)  # g' = -0.41 at the root, g'' = -0.5
+    error = 0.1
+    x0 = root + error
+    extrapolated = float(nx.aitken(x0, h(x0), h(h(x0))))
+    # Aitken: about g'' e^2 / (2 (1 - g')) = 1.8e-3 here; a plain pass only 0.41 e
+    assert abs(extrapolated - root) < 0.2 * error**2
+    assert float(nx.aitken(1.0, 1.0, 1.0)) == 1.0  # converged: no 0/0
+    x = ca.SX.sym("x")
+    assert float(ca.Function("a", [x], [nx.aitken(x, h(x), h(h(x)))])(x0)) == extrapolated
+
+
+def test_implicit_solver_without_iterations_gives_the_implicit_derivative_at_the_start():
+    solve = nx.ImplicitSolver("cube_root_at", lambda x, p: x**3 - p, nx=1, np_=1, max_iter=0)
+    p = ca.MX.sym("p")
+    start = ca.MX.sym("x0")
+    (x,) = solve([start], [p])
+    f = ca.Function("f", [start, p], [x, ca.jacobian(x, p), ca.jacobian(x, start)])
+    value, dp, dstart = (float(v) for v in f(2.1, 8.0))
+    assert value == 2.1  # the start is taken as the root
+    assert dp == pytest.approx(1.0 / (3.0 * 2.1**2), rel=1e-14)  # -(dr/dx)^-1 dr/dp there
+    assert dstart == 0.0
+
+
 def test_implicit_solver_refuses_sx_with_a_clear_message():
     with pytest.raises(TypeError, match="MX"):
         _cube_root_solver()([1.0], [ca.SX.sym("p")])
