@@ -51,7 +51,15 @@ BEFORE = {
     "worker warm start (import + first evaluate)": "3.0 s",
     "evaluate at a new Mach number": "120 ms",
     "figures command, warm": "-",
+    "warm evaluate, thermally perfect enthalpy": "24.8 ms",
 }
+START = {
+    "warm evaluate": "4.1-5.1 ms",
+    "gradient of total Isp in 3 inputs": "11.5 ms",
+    "evaluation sweep, 1000 points serial": "5.9 s",
+    "warm evaluate, thermally perfect enthalpy": "30 ms",
+}
+"""The same figures at 080d95a (load ~0.7), before the balance by Aitken's extrapolation."""
 TARGETS = {
     "optimise, fresh process, warm cache": 3.0,
     "optimise, fresh process, empty cache": 12.0,
@@ -62,6 +70,7 @@ TARGETS = {
     "worker warm start (import + first evaluate)": 1.0,
     "evaluate at a new Mach number": 10e-3,
     "figures command, warm": 5.0,
+    "warm evaluate, thermally perfect enthalpy": 1.5e-3,
 }
 
 
@@ -134,6 +143,10 @@ def side_by_side(before: str, rounds: int = 2):
 def in_process(args, rows):
     ms.evaluate(8.0)
     rows["warm evaluate"] = median_time(lambda: ms.evaluate(8.0), args.repeat)
+    perfect = ms.EngineConfig(enthalpy="thermally_perfect")
+    ms.evaluate(8.0, config=perfect)  # chokes at theta_B = 0: the choke rule opens it (5 calls)
+    rows["warm evaluate, thermally perfect enthalpy"] = median_time(
+        lambda: ms.evaluate(8.0, config=perfect), args.repeat)
     machs = iter(np.linspace(8.05, 15.95, 10 * args.repeat))
     rows["evaluate at a new Mach number"] = median_time(lambda: ms.evaluate(next(machs)),
                                                       args.repeat)
@@ -185,13 +198,13 @@ def main(argv=None):
     rows: dict = {}
     fresh_process(args, rows)
     in_process(args, rows)
-    print(f"{'figure':<46}{'before':>18}{'now':>12}{'target':>10}  met")
+    print(f"{'figure':<46}{'before':>18}{'080d95a':>12}{'now':>12}{'target':>10}  met")
     for name, target in TARGETS.items():
         if name not in rows:
             continue
         value = rows[name]
         unit, scale = ("ms", 1e3) if target < 0.1 else ("s", 1.0)
-        print(f"{name:<46}{BEFORE[name]:>18}{value * scale:>9.2f} {unit:<2}"
+        print(f"{name:<46}{BEFORE[name]:>18}{START.get(name, ''):>12}{value * scale:>9.2f} {unit:<2}"
               f"{target * scale:>7.3g} {unit:<2} {'yes' if value <= target else 'NO'}")
     warm = rows["warm evaluate"]
     print(f"pure-Python march, dx = 1e-4 m (benchmarks/reference_march.py): {reference * 1e3:.0f} ms;"

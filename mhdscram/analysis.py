@@ -21,6 +21,7 @@ from dataclasses import asdict, dataclass, field, replace
 import numpy as np
 
 from . import engine as eng
+from . import numerics as nx
 from .components.models import SeededConductivity
 from .config import EngineConfig
 from .registry import DESIGN, INPUTS
@@ -190,6 +191,13 @@ def _first_bad(x, mach, temperature, limit):
     return int(np.argmax(bad)) if bad.any() else None
 
 
+def _float_inlet(mach: float, config: EngineConfig):
+    """The inlet at flight Mach ``mach`` in floats, kept (the choke rule's diagnoses at one
+    Mach number share it: the inlet does not depend on the angles it opens)."""
+    return nx.cached_solver("float_inlet", (mach, config),
+                            lambda: eng.inlet_for(mach, config)[1])
+
+
 def _diagnose(mach, design, config, limits) -> tuple[str, float, str]:
     """Locate where a failed evaluation breaks: (component, x [m], reason).
 
@@ -197,7 +205,7 @@ def _diagnose(mach, design, config, limits) -> tuple[str, float, str]:
     temperature and returns the first station below the component's Mach
     limit (1 for a plain evaluation, the choke-rule limits otherwise).
     """
-    _, intake = eng.inlet_for(mach, config)
+    intake = _float_inlet(mach, config)
     t_inject = eng.INJECTION_GUESS
     for _ in range(20):
         _, burner, gen, cooling = eng.hot_section(intake.exit, intake.mass_flow, design,
