@@ -96,8 +96,11 @@ def test_segmented_rates_are_eqs_4_4_7_and_4_4_9(velocity, density):
 
 def test_default_generator_is_unchanged(thesis):
     """The delivered power at M8 is the value measured before the slot existed (0028dd9),
-    and segmented electrodes do not see beta (J_y does not depend on it)."""
-    assert thesis.electric_power == pytest.approx(1335189.6896628945, rel=1e-14)
+    and segmented electrodes do not see beta (J_y does not depend on it). Re-measured when
+    the thermal balance moved from Newton to Aitken's extrapolation: 1335189.6896628945
+    before, whose Newton stop left T_f 2.9e-6 K from the root; the root itself (more
+    rounds) gives 1335189.6916470, 1.9e-12 relative from the value pinned here."""
+    assert thesis.electric_power == pytest.approx(1335189.6916495434, rel=1e-14)
     assert thesis.max_hall_parameter == 0.0 and thesis.max_hall_field == 0.0
     segmented = _evaluate("segmented_faraday")
     for name in ("electric_power", "lorentz_power", "joule_power", "isp", "total_isp",
