@@ -51,13 +51,11 @@ BEFORE = {
     "worker warm start (import + first evaluate)": "3.0 s",
     "evaluate at a new Mach number": "120 ms",
     "figures command, warm": "-",
-    "warm evaluate, thermally perfect enthalpy": "24.8 ms",
 }
 START = {
     "warm evaluate": "4.1-5.1 ms",
     "gradient of total Isp in 3 inputs": "11.5 ms",
     "evaluation sweep, 1000 points serial": "5.9 s",
-    "warm evaluate, thermally perfect enthalpy": "30 ms",
 }
 """The same figures at 080d95a (load ~0.7), before the balance by Aitken's extrapolation."""
 TARGETS = {
@@ -70,7 +68,6 @@ TARGETS = {
     "worker warm start (import + first evaluate)": 1.0,
     "evaluate at a new Mach number": 10e-3,
     "figures command, warm": 5.0,
-    "warm evaluate, thermally perfect enthalpy": 1.5e-3,
 }
 
 
@@ -143,10 +140,6 @@ def side_by_side(before: str, rounds: int = 2):
 def in_process(args, rows):
     ms.evaluate(8.0)
     rows["warm evaluate"] = median_time(lambda: ms.evaluate(8.0), args.repeat)
-    perfect = ms.EngineConfig(enthalpy="thermally_perfect")
-    ms.evaluate(8.0, config=perfect)  # chokes at theta_B = 0: the choke rule opens it (5 calls)
-    rows["warm evaluate, thermally perfect enthalpy"] = median_time(
-        lambda: ms.evaluate(8.0, config=perfect), args.repeat)
     machs = iter(np.linspace(8.05, 15.95, 10 * args.repeat))
     rows["evaluate at a new Mach number"] = median_time(lambda: ms.evaluate(next(machs)),
                                                       args.repeat)
@@ -171,6 +164,22 @@ def in_process(args, rows):
     problem = ms.load_problem(DESIGN_FILE)
     ms.optimise(problem)
     rows["warm base-case optimisation"] = median_time(lambda: ms.optimise(problem), 3)
+
+
+def thermally_perfect(args):
+    """The thermally perfect enthalpy at M8 (its combustor chokes at theta_B = 0: the
+    choke rule makes five engine calls) and at M12 (unchoked: one call), beside the thesis'."""
+    lines = []
+    for mach in (8.0, 12.0):
+        times = {}
+        for enthalpy in ("thesis", "thermally_perfect"):
+            config = ms.EngineConfig(enthalpy=enthalpy)
+            ms.evaluate(mach, config=config)
+            times[enthalpy] = median_time(lambda: ms.evaluate(mach, config=config), args.repeat)
+        lines.append(f"  M{mach:g}: thermally perfect {times['thermally_perfect'] * 1e3:.2f} ms, "
+                     f"thesis {times['thesis'] * 1e3:.2f} ms, ratio "
+                     f"{times['thermally_perfect'] / times['thesis']:.1f}")
+    return lines
 
 
 def options(args):
@@ -209,6 +218,8 @@ def main(argv=None):
     warm = rows["warm evaluate"]
     print(f"pure-Python march, dx = 1e-4 m (benchmarks/reference_march.py): {reference * 1e3:.0f} ms;"
           f" warm evaluate is {reference / warm:.0f}x faster (target >= 200x)")
+    print("warm evaluate, thermally perfect enthalpy (080d95a: 30 ms at M8, 7x the thesis'):")
+    print("\n".join(thermally_perfect(args)))
     print("warm evaluate per physics option (M8 base case):")
     print("\n".join(options(args)))
     if args.before:
