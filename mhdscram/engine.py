@@ -298,9 +298,11 @@ INPUTS = ("mach",) + DESIGN
 def _build_general(config: EngineConfig) -> ca.Function:
     symbols = {name: ca.MX.sym(name) for name in INPUTS}
     named = outputs(flowpath(symbols["mach"], {k: symbols[k] for k in DESIGN}, config), config)
+    # cse: one node per distinct subexpression (the graph written once per use holds 8600
+    # instructions, merged 2400): CasADi's virtual machine runs each of them per call
     return ca.Function("engine", [symbols[k] for k in INPUTS],
                        [ca.MX(v) if not isinstance(v, ca.MX) else v for v in named.values()],
-                       list(INPUTS), list(named))
+                       list(INPUTS), list(named), {"cse": True})
 
 
 def _general(config: EngineConfig) -> ca.Function:
