@@ -52,6 +52,12 @@ BEFORE = {
     "evaluate at a new Mach number": "120 ms",
     "figures command, warm": "-",
 }
+START = {
+    "warm evaluate": "4.1-5.1 ms",
+    "gradient of total Isp in 3 inputs": "11.5 ms",
+    "evaluation sweep, 1000 points serial": "5.9 s",
+}
+"""The same figures at 080d95a (load ~0.7), before the balance by Aitken's extrapolation."""
 TARGETS = {
     "optimise, fresh process, warm cache": 3.0,
     "optimise, fresh process, empty cache": 12.0,
@@ -160,6 +166,22 @@ def in_process(args, rows):
     rows["warm base-case optimisation"] = median_time(lambda: ms.optimise(problem), 3)
 
 
+def thermally_perfect(args):
+    """The thermally perfect enthalpy at M8 (its combustor chokes at theta_B = 0: the
+    choke rule makes five engine calls) and at M12 (unchoked: one call), beside the thesis'."""
+    lines = []
+    for mach in (8.0, 12.0):
+        times = {}
+        for enthalpy in ("thesis", "thermally_perfect"):
+            config = ms.EngineConfig(enthalpy=enthalpy)
+            ms.evaluate(mach, config=config)
+            times[enthalpy] = median_time(lambda: ms.evaluate(mach, config=config), args.repeat)
+        lines.append(f"  M{mach:g}: thermally perfect {times['thermally_perfect'] * 1e3:.2f} ms, "
+                     f"thesis {times['thesis'] * 1e3:.2f} ms, ratio "
+                     f"{times['thermally_perfect'] / times['thesis']:.1f}")
+    return lines
+
+
 def options(args):
     """Warm evaluate under every physics option (each builds its own function once)."""
     lines = []
@@ -185,17 +207,19 @@ def main(argv=None):
     rows: dict = {}
     fresh_process(args, rows)
     in_process(args, rows)
-    print(f"{'figure':<46}{'before':>18}{'now':>12}{'target':>10}  met")
+    print(f"{'figure':<46}{'before':>18}{'080d95a':>12}{'now':>12}{'target':>10}  met")
     for name, target in TARGETS.items():
         if name not in rows:
             continue
         value = rows[name]
         unit, scale = ("ms", 1e3) if target < 0.1 else ("s", 1.0)
-        print(f"{name:<46}{BEFORE[name]:>18}{value * scale:>9.2f} {unit:<2}"
+        print(f"{name:<46}{BEFORE[name]:>18}{START.get(name, ''):>12}{value * scale:>9.2f} {unit:<2}"
               f"{target * scale:>7.3g} {unit:<2} {'yes' if value <= target else 'NO'}")
     warm = rows["warm evaluate"]
     print(f"pure-Python march, dx = 1e-4 m (benchmarks/reference_march.py): {reference * 1e3:.0f} ms;"
           f" warm evaluate is {reference / warm:.0f}x faster (target >= 200x)")
+    print("warm evaluate, thermally perfect enthalpy (080d95a: 30 ms at M8, 7x the thesis'):")
+    print("\n".join(thermally_perfect(args)))
     print("warm evaluate per physics option (M8 base case):")
     print("\n".join(options(args)))
     if args.before:
