@@ -185,6 +185,17 @@ def _call(function, mach, design: dict) -> tuple[dict | None, bool]:
                  <= eng.BALANCE_TOLERANCE))
 
 
+def _call_converged(config: EngineConfig, mach, design: dict) -> tuple[dict | None, bool]:
+    """:func:`_call` of the config's engine function; where every output is finite but the
+    thermal balance is short of converged (a kink in the cooling cascade's map near its
+    root), again with :data:`~mhdscram.engine.BALANCE_RETRY_ROUNDS` rounds."""
+    out, holds = _call(eng.packed_engine_function(config), mach, design)
+    if holds or out is None or not all(np.all(np.isfinite(v)) for v in out.values()):
+        return out, holds
+    retry = replace(config, balance_rounds=max(config.balance_rounds, eng.BALANCE_RETRY_ROUNDS))
+    return _call(eng.packed_engine_function(retry), mach, design)
+
+
 def _first_bad(x, mach, temperature, limit):
     """Index of the first station with M < limit or a non-finite/non-positive state."""
     bad = ~np.isfinite(mach) | ~np.isfinite(temperature) | (temperature <= 0.0) | (mach < limit)
@@ -287,7 +298,7 @@ STALL_BUMPS = 10
 a duct counts as impossible to unchoke (the code's "Expansion is not helping")."""
 
 
-def _solve_with_choke_rule(mach, design, config, function):
+def _solve_with_choke_rule(mach, design, config):
     """Apply the thesis' choke rules: open the combustor, then the generator, 0.2 deg at a time.
 
     Stops with ModelLimitError when the angle reaches ``config.max_angle_deg`` or when
@@ -298,7 +309,7 @@ def _solve_with_choke_rule(mach, design, config, function):
     lengths = {"combustor": geo.combustor_length, "generator": geo.generator_length}
     furthest, stalls = {}, {}
     while True:
-        out, holds = _call(function, mach, design)
+        out, holds = _call_converged(config, mach, design)
         found = _profile_choke(out, geo, limits) if holds else _diagnose(mach, design, config,
                                                                          limits)
         if found is None:
@@ -353,11 +364,10 @@ def evaluate(mach, *, magnetic_field=0.5, load_factor=1.6, conductivity=100.0,
     _check_inputs(mach, design, config)  # before the field is switched off: B = nan is wrong
     if not mhd:
         design["magnetic_field"] = 0.0
-    function = eng.packed_engine_function(config)
     if choke_rule:
-        out, design = _solve_with_choke_rule(float(mach), design, config, function)
+        out, design = _solve_with_choke_rule(float(mach), design, config)
     else:
-        out, holds = _call(function, float(mach), design)
+        out, holds = _call_converged(config, float(mach), design)
         if not holds:
             component, x, reason = _diagnose(float(mach), design, config,
                                              {"combustor": 1.0, "generator": 1.0})

@@ -45,11 +45,15 @@ PROFILE_FIELDS = ("x", "mach", "pressure", "temperature", "velocity", "area")
 FORCES = ("inlet", "mixer", "combustor", "generator", "nozzle_closed", "nozzle_open")
 INJECTION_GUESS = 500.0
 """Start of the fuel injection total temperature for the balance [K]."""
-BALANCE_ROUNDS = 2
-"""Rounds of two fixed-point passes and Aitken's extrapolation that solve the thermal
-balance. The cascade is a strong contraction (|dT_fB/dT_f| < 0.2 over M8-M16), so each
-round squares the error: from the 500 K start the second round lands within 1e-6 K of
-the root (docs/performance.md), tighter than the thesis' 1e-3 relative stop."""
+BALANCE_RETRY_ROUNDS = 4
+"""Rounds of the thermal balance in :func:`~mhdscram.analysis.evaluate`'s second call of
+a design whose balance ``EngineConfig.balance_rounds`` rounds left short of
+:data:`BALANCE_TOLERANCE` with every output finite. Each round of two fixed-point passes
+and Aitken's extrapolation squares the error of the strongly contracting cascade
+(|dT_fB/dT_f| < 0.2 over M8-M16): from the 500 K start two rounds land within 1e-6 K of the
+root at the base cases. Where the cooling cascade's map has a kink near the root (its slope
+jumps from -0.08 to -0.37 at M12, 2.5 T, eta 1.22, theta_M 15 deg) two rounds leave
+0.012 K, four 5.7e-13 K."""
 BALANCE_TOLERANCE = 1e-3
 """Largest thermal-balance residual |T_fB(T_f) - T_f| [K] (output ``balance_residual``)
 of a converged balance: the rounds reach 1e-6 K where the flow is unchoked; more means
@@ -138,7 +142,7 @@ def _balance_root(config: EngineConfig) -> nx.ImplicitSolver:
                              np_=len(DESIGN) + len(ENTRY) + 1, symbol=ca.MX, max_iter=0)
 
 
-def balance_fixed_point(cascade, start=INJECTION_GUESS, rounds=BALANCE_ROUNDS):
+def balance_fixed_point(cascade, rounds: int, start=INJECTION_GUESS):
     """T_f = T_fB(T_f) (section 4.5) by ``rounds`` of two passes of ``cascade`` (T_f -> the
     cooling's injection temperature) and Aitken's extrapolation (:func:`numerics.aitken`)."""
     x = start
@@ -160,7 +164,8 @@ def flowpath(mach, design: dict, config: EngineConfig = EngineConfig()) -> Flowp
     entry, air_flow = intake.exit, intake.mass_flow
     root = nx.cached_solver("thermal_balance", config, lambda: _balance_root(config))
     start = balance_fixed_point(
-        lambda t: hot_section(entry, air_flow, design, t, config)[3].injection_temperature)
+        lambda t: hot_section(entry, air_flow, design, t, config)[3].injection_temperature,
+        config.balance_rounds)
     (t_inject,) = root([start / 1000.0], [design[k] for k in DESIGN]
                        + [getattr(entry, k) for k in ENTRY] + [air_flow])
     mixed, burner, gen, cooling = hot_section(entry, air_flow, design, 1000.0 * t_inject, config)

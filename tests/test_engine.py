@@ -128,6 +128,26 @@ def test_thermal_balance_converges_far_below_the_thesis_stop(mach, kw):
     assert abs(float(out["balance_residual"])) < 1e-6
 
 
+KINKED = {"magnetic_field": 2.5, "load_factor": 1.2242773504409152, "generator_angle_deg": 15.0}
+"""An M12 design (a trade-off front's point) where the cooling cascade's map has a kink
+near its root: two rounds of Aitken's extrapolation leave 0.012 K."""
+
+
+def test_a_balance_two_rounds_leave_short_is_evaluated_again_with_more():
+    from mhdscram import engine
+
+    design = {**BASE_CASE, **KINKED}
+    two = engine_function(12.0).call(design)
+    assert abs(float(two["balance_residual"])) > engine.BALANCE_TOLERANCE  # the case's point
+    r = ms.evaluate(12.0, choke_rule=False, **KINKED)  # two rounds, then the retry
+    four = EngineConfig(balance_rounds=engine.BALANCE_RETRY_ROUNDS)
+    more = ms.evaluate(12.0, choke_rule=False, config=four, **KINKED)
+    assert abs(float(engine_function(12.0, four).call(design)["balance_residual"])) < 1e-9
+    assert r.total_isp == more.total_isp and r.electric_power == more.electric_power
+    # the 0.012 K left by two rounds moves the total Isp by 2.2e-6 relative (measured)
+    assert float(two["total_isp"]) == pytest.approx(r.total_isp, rel=1e-5)
+
+
 def test_every_input_derivative_matches_central_differences():
     """Through the balance's implicit derivative at its converged fixed point: exact
     up to terms of the order of the residual (1e-6 K), so to 1e-6 relative here."""
