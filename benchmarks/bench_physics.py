@@ -15,7 +15,9 @@ thermally perfect), ``seeded`` (frozen chemistry, sigma and beta of the local
 K-seeded plasma), ``equilibrium+seeded``; the electrode wirings ``continuous``
 (continuous Faraday) and ``hall`` with constant sigma and beta = mu_e B, and
 ``seeded+continuous``. Budget (issue 11): equilibrium + seeded
-evaluation within 20 times the thesis evaluation. Prints medians and ratios; asserts
+evaluation within 20 times the thesis evaluation (printed for the default 200-step march
+and for the shipped design's 50 steps, each with its step-refinement error). Prints medians
+and ratios; asserts
 nothing. Run: ``python benchmarks/bench_physics.py [--repeat N] [--no-optimise]``.
 """
 
@@ -51,9 +53,24 @@ OPTIONS = {
                    "conductivity_model": ConstantConductivity(MOBILITY)},
     "hall": {"electrodes": "hall", "conductivity_model": ConstantConductivity(MOBILITY)},
     "seeded+continuous": {"conductivity_model": "seeded", "electrodes": "continuous_faraday"},
+    "equilibrium+seeded/50": {"enthalpy": "thermally_perfect", "chemistry": "equilibrium",
+                              "conductivity_model": "seeded", "combustor_steps": 50,
+                              "generator_steps": 50},
 }
 """EngineConfig options of each model; the electrode wirings with constant sigma take
-beta = 1 at the base case's 0.5 T."""
+beta = 1 at the base case's 0.5 T. ``/50``: combustor and generator in 50 RK4 steps (the
+march of designs/seeded_power_m10.yaml), whose figures of merit :func:`refinement` checks
+against 400 steps."""
+MERITS = ("isp", "total_isp", "electric_power")
+
+
+def refinement(options: dict, fine: int = 400) -> float:
+    """Largest relative change of the figures of merit from ``options``' march to one of
+    ``fine`` steps in the combustor and the generator (the 0.01 % rule of issue 12)."""
+    coarse = evaluate(MACH, **design(options), config=EngineConfig(**options))
+    finer = evaluate(MACH, **design(options), config=EngineConfig(
+        **{**options, "combustor_steps": fine, "generator_steps": fine}))
+    return max(abs(getattr(coarse, k) / getattr(finer, k) - 1.0) for k in MERITS)
 
 
 def design(options: dict) -> dict:
@@ -111,8 +128,11 @@ def main(argv=None):
             line += (f" {row['optimise_first']:12.1f} {row['optimise']:11.2f} "
                      f"{row['optimise'] / base['optimise']:9.1f} {row['iterations']:5d}")
         print(line)
-    ratio = rows["equilibrium+seeded"]["evaluate"] / base["evaluate"]
-    print(f"budget: equilibrium + seeded evaluation {ratio:.1f} x the thesis' (target <= 20 x)")
+    for name in ("equilibrium+seeded", "equilibrium+seeded/50"):
+        ratio = rows[name]["evaluate"] / base["evaluate"]
+        print(f"budget: {name} evaluation {ratio:.1f} x the thesis' (target <= 20 x); "
+              f"figures of merit within {refinement(OPTIONS[name]):.1e} of 400 steps")
+    print(f"thesis model: within {refinement({}):.1e} of 400 steps")
 
 
 if __name__ == "__main__":
