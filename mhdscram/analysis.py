@@ -178,6 +178,8 @@ def _call(function, mach, design: dict) -> tuple[dict | None, bool]:
             run()
     except RuntimeError:
         return None, False
+    if buffer.ret() != 0:  # a failed evaluation that did not raise: its outputs are unset
+        return None, False
     return ({name: (float(values[a]) if b - a == 1 else values[a:b])
              for name, a, b in zip(names, offsets[:-1], offsets[1:])},
             bool(np.all(np.isfinite(values))
@@ -187,13 +189,15 @@ def _call(function, mach, design: dict) -> tuple[dict | None, bool]:
 
 def _call_converged(config: EngineConfig, mach, design: dict) -> tuple[dict | None, bool]:
     """:func:`_call` of the config's engine function; where every output is finite but the
-    thermal balance is short of converged (a kink in the cooling cascade's map near its
-    root), again with :data:`~mhdscram.engine.BALANCE_RETRY_ROUNDS` rounds."""
+    thermal balance is only slow (its residual above the tolerance, below
+    :data:`~mhdscram.engine.BALANCE_RETRY_RESIDUAL`: a kink in the cooling cascade's map
+    near its root), again with :data:`~mhdscram.engine.BALANCE_RETRY_ROUNDS` rounds (the
+    same compiled marches)."""
     out, holds = _call(eng.packed_engine_function(config), mach, design)
-    if holds or out is None or not all(np.all(np.isfinite(v)) for v in out.values()):
+    if holds or out is None or not all(np.all(np.isfinite(v)) for v in out.values()) \
+            or abs(out["balance_residual"]) > eng.BALANCE_RETRY_RESIDUAL:
         return out, holds
-    retry = replace(config, balance_rounds=max(config.balance_rounds, eng.BALANCE_RETRY_ROUNDS))
-    return _call(eng.packed_engine_function(retry), mach, design)
+    return _call(eng.packed_engine_function(config, eng.BALANCE_RETRY_ROUNDS), mach, design)
 
 
 def _first_bad(x, mach, temperature, limit):

@@ -321,7 +321,7 @@ def build_elsewhere(role: str, spec, target: str) -> subprocess.Popen | None:
     """
     path = entry_path(role, spec)
     if (not enabled() or compiler() is None or _ADDRESS.search(repr(spec)) or path in _ASKED
-            or path.is_file() or (directory().is_dir() and not os.access(directory(), os.W_OK))):
+            or path.is_file() or not _writable(directory())):
         return None
     _ASKED.add(path)  # once per process: a failed build is not tried again elsewhere
     try:
@@ -329,20 +329,44 @@ def build_elsewhere(role: str, spec, target: str) -> subprocess.Popen | None:
         process = subprocess.Popen([sys.executable, "-c", _CHILD, target],
                                    stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
                                    stderr=subprocess.DEVNULL)
+    except (OSError, pickle.PicklingError, AttributeError, TypeError):
+        return None
+    try:
         process.stdin.write(data)
         process.stdin.close()
-    except (OSError, pickle.PicklingError, AttributeError, TypeError):
+    except OSError:  # it died at once: reap it, and this process builds the entry itself
+        finish_elsewhere(process, stop=True)
         return None
     return process
 
 
+def _writable(root: Path) -> bool:
+    """True when ``root`` exists (made if need be) and this process may write there."""
+    try:
+        root.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        return False
+    return os.access(root, os.W_OK)
+
+
+STOP_WAIT = 2.0
+"""Seconds a stopped :func:`build_elsewhere` process has to end after its SIGINT before it
+is killed (a compiler run through ``system()`` can leave the signal unseen; its files
+are removed by the next process after an hour, docs/performance.md)."""
+
+
 def finish_elsewhere(process: subprocess.Popen | None, stop: bool = False) -> None:
     """Wait for a :func:`build_elsewhere` process, or with ``stop`` interrupt it (as a
-    Ctrl-C would: it removes its compile files and stores nothing) and wait."""
+    Ctrl-C would: it removes its compile files and stores nothing), killing it if it has
+    not ended within :data:`STOP_WAIT`."""
     if process is None:
         return
     if stop and process.poll() is None:
         process.send_signal(signal.SIGINT)
+        try:
+            process.wait(timeout=STOP_WAIT)
+        except subprocess.TimeoutExpired:
+            process.kill()
     process.wait()
 
 

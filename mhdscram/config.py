@@ -122,9 +122,6 @@ class EngineConfig:
     generator_steps: int = 200
     nozzle_closed_steps: int = 20
     nozzle_open_steps: int = 40
-    # thermal balance (section 4.5): rounds of two fixed-point passes and Aitken's
-    # extrapolation (engine.balance_fixed_point; more rounds: engine.BALANCE_RETRY_ROUNDS)
-    balance_rounds: int = 2
 
     def __post_init__(self):
         if self.seed not in SEEDS:
@@ -157,8 +154,6 @@ class EngineConfig:
                      "chemical_time", "burn_rate_coefficient", "choke_step_deg"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"{name} must be positive, got {getattr(self, name)}")
-        if not (isinstance(self.balance_rounds, int) and self.balance_rounds >= 1):
-            raise ValueError(f"balance_rounds must be an integer >= 1, got {self.balance_rounds!r}")
         if self.choked_margin is not None and not self.choked_margin > 0:
             raise ValueError(f"choked_margin must be positive or None, got {self.choked_margin!r}")
         if not self.magnet_volume_factor >= 1.0:

@@ -45,15 +45,21 @@ PROFILE_FIELDS = ("x", "mach", "pressure", "temperature", "velocity", "area")
 FORCES = ("inlet", "mixer", "combustor", "generator", "nozzle_closed", "nozzle_open")
 INJECTION_GUESS = 500.0
 """Start of the fuel injection total temperature for the balance [K]."""
+BALANCE_ROUNDS = 2
+"""Rounds of two fixed-point passes and Aitken's extrapolation that solve the thermal
+balance in the engine function. The cascade is a strong contraction (|dT_fB/dT_f| < 0.2
+over M8-M16), so each round squares the error: from the 500 K start two rounds land
+within 1e-6 K of the root at the base cases (docs/performance.md), tighter than the
+thesis' 1e-3 relative stop."""
 BALANCE_RETRY_ROUNDS = 4
-"""Rounds of the thermal balance in :func:`~mhdscram.analysis.evaluate`'s second call of
-a design whose balance ``EngineConfig.balance_rounds`` rounds left short of
-:data:`BALANCE_TOLERANCE` with every output finite. Each round of two fixed-point passes
-and Aitken's extrapolation squares the error of the strongly contracting cascade
-(|dT_fB/dT_f| < 0.2 over M8-M16): from the 500 K start two rounds land within 1e-6 K of the
-root at the base cases. Where the cooling cascade's map has a kink near the root (its slope
-jumps from -0.08 to -0.37 at M12, 2.5 T, eta 1.22, theta_M 15 deg) two rounds leave
-0.012 K, four 5.7e-13 K."""
+"""Rounds of :func:`~mhdscram.analysis.evaluate`'s second call of a design whose balance
+:data:`BALANCE_ROUNDS` rounds left between :data:`BALANCE_TOLERANCE` and
+:data:`BALANCE_RETRY_RESIDUAL` with every output finite: where the cooling cascade's map
+has a kink near the root (its slope jumps from -0.08 to -0.37 at M12, 2.5 T, eta 1.22,
+theta_M 15 deg) two rounds leave 0.012 K, four 5.7e-13 K."""
+BALANCE_RETRY_RESIDUAL = 1.0
+"""Largest residual [K] of a balance that is only slow, not failed, and worth the second
+call (a choked exact march leaves its passes jumping by far more)."""
 BALANCE_TOLERANCE = 1e-3
 """Largest thermal-balance residual |T_fB(T_f) - T_f| [K] (output ``balance_residual``)
 of a converged balance: the rounds reach 1e-6 K where the flow is unchoked; more means
@@ -158,14 +164,16 @@ def inlet_for(mach, config: EngineConfig):
     return flight, inlet(flight, config.geometry)
 
 
-def flowpath(mach, design: dict, config: EngineConfig = EngineConfig()) -> Flowpath:
-    """The whole engine for one design: floats in, floats out; MX in, MX out."""
+def flowpath(mach, design: dict, config: EngineConfig = EngineConfig(),
+             rounds: int = BALANCE_ROUNDS) -> Flowpath:
+    """The whole engine for one design: floats in, floats out; MX in, MX out (the thermal
+    balance by ``rounds`` rounds of :func:`balance_fixed_point`)."""
     flight, intake = inlet_for(mach, config)
     entry, air_flow = intake.exit, intake.mass_flow
     root = nx.cached_solver("thermal_balance", config, lambda: _balance_root(config))
     start = balance_fixed_point(
         lambda t: hot_section(entry, air_flow, design, t, config)[3].injection_temperature,
-        config.balance_rounds)
+        rounds)
     (t_inject,) = root([start / 1000.0], [design[k] for k in DESIGN]
                        + [getattr(entry, k) for k in ENTRY] + [air_flow])
     mixed, burner, gen, cooling = hot_section(entry, air_flow, design, 1000.0 * t_inject, config)
@@ -300,9 +308,10 @@ INPUTS = ("mach",) + DESIGN
 """Inputs of the general engine function: flight Mach number M0, then the design."""
 
 
-def _build_general(config: EngineConfig) -> ca.Function:
+def _build_general(config: EngineConfig, rounds: int) -> ca.Function:
     symbols = {name: ca.MX.sym(name) for name in INPUTS}
-    named = outputs(flowpath(symbols["mach"], {k: symbols[k] for k in DESIGN}, config), config)
+    named = outputs(flowpath(symbols["mach"], {k: symbols[k] for k in DESIGN}, config, rounds),
+                    config)
     # cse: one node per distinct subexpression (the graph written once per use holds 8600
     # instructions, merged 2400): CasADi's virtual machine runs each of them per call
     return ca.Function("engine", [symbols[k] for k in INPUTS],
@@ -310,9 +319,10 @@ def _build_general(config: EngineConfig) -> ca.Function:
                        list(INPUTS), list(named), {"cse": True})
 
 
-def _general(config: EngineConfig) -> ca.Function:
-    return nx.cached_solver("engine", config, lambda: cache.persistent_function(
-        "engine", config, lambda: _build_general(config)))
+def _general(config: EngineConfig, rounds: int = BALANCE_ROUNDS) -> ca.Function:
+    spec = config if rounds == BALANCE_ROUNDS else (config, rounds)
+    return nx.cached_solver("engine", spec, lambda: cache.persistent_function(
+        "engine", spec, lambda: _build_general(config, rounds)))
 
 
 def _bound(mach: float, config: EngineConfig) -> ca.Function:
@@ -347,17 +357,19 @@ def engine_function(mach=None, config: EngineConfig = EngineConfig()) -> ca.Func
                             lambda: _bound(float(mach), config))
 
 
-def packed_engine_function(config: EngineConfig = EngineConfig()):
-    """(function, output names, offsets): the general engine with every output stacked in
-    one column, so a numeric call converts one array instead of a hundred."""
+def packed_engine_function(config: EngineConfig = EngineConfig(),
+                           rounds: int = BALANCE_ROUNDS):
+    """(function, output names, offsets): the general engine (its balance in ``rounds``
+    rounds) with every output stacked in one column, so a numeric call converts one array
+    instead of a hundred."""
     def build():
-        function = _general(config)
+        function = _general(config, rounds)
         inputs = function.mx_in()
         stacked = ca.vertcat(*[ca.vec(o) for o in function.call(inputs)])
         sizes = [function.size1_out(i) * function.size2_out(i) for i in range(function.n_out())]
         return (ca.Function("engine_packed", inputs, [stacked]),
                 function.name_out(), np.cumsum([0] + sizes))
-    return nx.cached_solver("engine_packed", config, build)
+    return nx.cached_solver("engine_packed", (config, rounds), build)
 
 
 __all__ = ["BASE_CASE", "DESIGN", "FORCES", "INPUTS", "Flowpath", "PROFILE_FIELDS", "STATIONS",

@@ -211,9 +211,6 @@ class ImplicitSolver:
         Kind of symbols the residual is written in: SX (expanded, fast) for
         closed-form residuals, MX for residuals that call other Functions
         (marches, nested solvers).
-    step_tolerance : float, optional
-        Also stop when a Newton step is smaller than this (saves the last
-        iteration's Jacobian when the residual is expensive).
     max_iter : int
         Newton iterations allowed. ``max_iter=0`` takes the start as the root (no
         iteration, no check): for a start already converged by another method, the
@@ -222,16 +219,13 @@ class ImplicitSolver:
     """
 
     def __init__(self, name: str, residual: Callable, nx: int, np_: int,
-                 tolerance: float = 1e-13, max_iter: int = 50, symbol=ca.SX,
-                 step_tolerance: float | None = None):
+                 tolerance: float = 1e-13, max_iter: int = 50, symbol=ca.SX):
         x = symbol.sym("x", nx)
         p = symbol.sym("p", np_)
         g = ca.Function(f"{name}_residual", [x, p], [residual(x, p)])
         self.name = name
         self.nx = nx
         options = {"abstol": tolerance, "max_iter": max_iter, "error_on_fail": max_iter > 0}
-        if step_tolerance is not None:  # also stop once a Newton step is this small
-            options["abstolStep"] = step_tolerance
         self.function = ca.rootfinder(name, "newton", g, options)
 
     def __call__(self, x0, p):

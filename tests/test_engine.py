@@ -140,10 +140,12 @@ def test_a_balance_two_rounds_leave_short_is_evaluated_again_with_more():
     two = engine_function(12.0).call(design)
     assert abs(float(two["balance_residual"])) > engine.BALANCE_TOLERANCE  # the case's point
     r = ms.evaluate(12.0, choke_rule=False, **KINKED)  # two rounds, then the retry
-    four = EngineConfig(balance_rounds=engine.BALANCE_RETRY_ROUNDS)
-    more = ms.evaluate(12.0, choke_rule=False, config=four, **KINKED)
-    assert abs(float(engine_function(12.0, four).call(design)["balance_residual"])) < 1e-9
-    assert r.total_isp == more.total_isp and r.electric_power == more.electric_power
+    from mhdscram.analysis import _call
+
+    four = engine.packed_engine_function(EngineConfig(), engine.BALANCE_RETRY_ROUNDS)
+    more, holds = _call(four, 12.0, design)
+    assert holds and abs(more["balance_residual"]) < 1e-9
+    assert r.total_isp == more["total_isp"] and r.electric_power == more["electric_power"]
     # the 0.012 K left by two rounds moves the total Isp by 2.2e-6 relative (measured)
     assert float(two["total_isp"]) == pytest.approx(r.total_isp, rel=1e-5)
 

@@ -405,7 +405,8 @@ class DesignResult:
     for a multi-point start from single-point solves, start; restore: moving a choked
     start out of the choked region), ``single_point`` (those solves: design, objective,
     objective_exact, success), ``restored_start`` (the given start had choked and the
-    solve started from the unguarded model's end point instead).
+    solve started from the unguarded model's end point, or from a point toward the thesis'
+    base case, instead).
 
     ``active``, ``violated`` and ``feasible_exact`` summarise the constraints; for one
     point ``design``, ``engine``, ``constraints`` and ``exact_error`` are that point's.

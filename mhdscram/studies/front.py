@@ -51,7 +51,8 @@ class FrontPoint:
     ``isp`` [s] and ``electric_power`` [W] at the optimum (None if the exact model
     rejects it), their smooth-model values, the ``design``, IPOPT's ``success`` and the
     constraints the exact model finds ``violated`` at the optimum (the design core's
-    ``DesignResult.violated``: beyond its EXACT_TOLERANCE, or the design rejected)."""
+    ``DesignResult.violated``: beyond ``design.core.exact_allowance``, or the design
+    rejected)."""
 
     epsilon: float
     isp: float | None

@@ -266,11 +266,10 @@ def write_study(output_dir, machs=MACHS, front_machs=MACHS,
     for m in front_machs:
         pairs[m] = pair = fronts(m, n_points)
         for name, front in pair.items():
-            stem = out / f"front_m{m:g}_{name}"
-            front.write_csv(stem.with_suffix(".csv"))
-            stem.with_suffix(".json").write_text(json.dumps(front.to_dict(), indent=1),
-                                                 encoding="utf-8")
-            written += [stem.with_suffix(".csv"), stem.with_suffix(".json")]
+            csv_path, json_path = (out / f"front_m{m:g}_{name}.{ext}" for ext in ("csv", "json"))
+            front.write_csv(csv_path)
+            json_path.write_text(json.dumps(front.to_dict(), indent=1), encoding="utf-8")
+            written += [csv_path, json_path]
         written.append(out / f"front_m{m:g}.png")
         front_figure(pair, written[-1])
     if pairs:
