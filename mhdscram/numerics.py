@@ -13,7 +13,8 @@ The module offers
 * smooth replacements for kinks whose softness is stated in the units of the
   argument (``smooth_max``, ``smooth_min``, ``blend``), for optimisation;
 * ``newton``, a fixed number of unrolled Newton steps for one scalar unknown
-  (symbolic-friendly refinement of a good explicit guess);
+  (symbolic-friendly refinement of a good explicit guess), differentiated as the
+  implicit function through ``detach`` (a value with no derivative);
 * ``ImplicitSolver``, a CasADi ``rootfinder`` built once and called on
   floats, arrays or ``MX``, so derivatives flow through the implicit function.
 """
@@ -141,11 +142,38 @@ def newton(residual: Callable, derivative: Callable, x0, iterations: int):
     Unrolled, so the result is an ordinary expression on any input type; use
     it where an explicit guess is already close (quadratic convergence then
     reaches machine precision in a few steps).
+
+    Derivatives are the implicit function's: the iterates before the last step and
+    its slope are :func:`detach`-ed, so AD differentiates only the last step,
+    x_n = x_{n-1} - r(x_{n-1}) / r'(x_{n-1}), which gives dx/dp = -r_p / r_x at x_{n-1}:
+    the derivative of the root, exact up to terms of the order of the last residual.
+    Differentiating every unrolled step would give the same to that order at several
+    times the cost (each step's residual, slope and their derivatives again).
     """
+    if iterations == 0:
+        return x0
     x = x0
-    for _ in range(iterations):
+    for _ in range(iterations - 1):
         x = x - residual(x) / derivative(x)
-    return x
+    x = detach(x)
+    return x - residual(x) / detach(derivative(x))
+
+
+_SPLIT = 2.0**26
+
+
+def detach(x):
+    """``x`` with a zero derivative, its value kept to within 2^-52 (absolute, below).
+
+    Floats pass unchanged. On CasADi input (SX or MX: CasADi's own ``stop_diff`` takes
+    MX only) x is rebuilt from two ``floor``s, whose derivative is zero: hi = floor(x
+    2^26) 2^-26, then the remainder x - hi (in [0, 2^-26), exact) to the 2^-52 grid,
+    floor((x - hi) 2^52) 2^-52. For the O(1) iterates of :func:`newton` (Mach numbers,
+    angles, logarithms) that is the last bit or two."""
+    if not is_casadi(x):
+        return x
+    hi = ca.floor(x * _SPLIT) / _SPLIT
+    return hi + ca.floor((x - hi) * _SPLIT**2) / _SPLIT**2
 
 
 def aitken(x0, x1, x2, max_slope=0.9):

@@ -46,6 +46,37 @@ def test_newton_unrolled_reaches_machine_precision():
     assert root == pytest.approx(np.sqrt(2.0), rel=1e-15)
 
 
+@pytest.mark.parametrize("symbol", [ca.SX, ca.MX])
+def test_detach_keeps_the_value_to_2e_52_and_has_no_derivative(symbol):
+    x = symbol.sym("x")
+    f = ca.Function("f", [x], [nx.detach(x), ca.jacobian(x * nx.detach(x), x)])
+    for value in [1.2345678901234567, -3.3333333333333, 1e5 + 0.123456789, 7e9 / 3, -1e-9,
+                  1e-20, 0.0]:
+        detached, slope = (float(v) for v in f(value))
+        assert 0.0 <= value - detached < 2.0**-52 + 1e-30  # every bit above 2^-52 kept
+        assert slope == detached  # d(x detach(x))/dx = detach(x): no derivative of detach
+    assert nx.detach(0.7) == 0.7  # floats pass unchanged
+
+
+@pytest.mark.parametrize("symbol", [ca.SX, ca.MX])
+def test_newton_derivative_is_the_implicit_functions_at_the_last_iterate(symbol):
+    """x^3 = p from a guess: the unrolled iterations are detached, so AD gives
+    dx/dp = -r_p / r_x = 1 / (3 x^2) at the root, from a slope it does not differentiate."""
+    p = symbol.sym("p")
+    x = nx.newton(lambda x: x**3 - p, lambda x: 3.0 * x**2, 1.0 + 0.1 * p, 6)
+    f = ca.Function("f", [p], [x, ca.jacobian(x, p)])
+    root, slope = (float(v) for v in f(8.0))
+    assert root == pytest.approx(2.0, rel=1e-15)
+    assert slope == pytest.approx(1.0 / 12.0, rel=1e-14)
+    # three iterations are not converged: the derivative is the implicit one at the
+    # third iterate x3, -r_p / r_x(x2) there, not the derivative of the unconverged map
+    x3 = nx.newton(lambda x: x**3 - p, lambda x: 3.0 * x**2, 1.0 + 0.1 * p, 3)
+    x2 = float(ca.Function("g", [p], [nx.newton(lambda x: x**3 - p, lambda x: 3.0 * x**2,
+                                                1.0 + 0.1 * p, 2)])(8.0))
+    assert float(ca.Function("h", [p], [ca.jacobian(x3, p)])(8.0)) == pytest.approx(
+        1.0 / (3.0 * x2**2), rel=1e-14)
+
+
 def _cube_root_solver():
     return nx.ImplicitSolver("cube_root", lambda x, p: x**3 - p, nx=1, np_=1)
 
