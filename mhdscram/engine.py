@@ -47,10 +47,16 @@ INJECTION_GUESS = 500.0
 """Start of the fuel injection total temperature for the balance [K]."""
 BALANCE_ROUNDS = 2
 """Rounds of two fixed-point passes and Aitken's extrapolation that solve the thermal
-balance in the engine function. The cascade is a strong contraction (|dT_fB/dT_f| < 0.2
+balance in the engine function, the first with the coarse march of
+:data:`BALANCE_COARSE_STEPS`. The cascade is a strong contraction (|dT_fB/dT_f| < 0.2
 over M8-M16), so each round squares the error: from the 500 K start two rounds land
 within 1e-6 K of the root at the base cases (docs/performance.md), tighter than the
 thesis' 1e-3 relative stop."""
+BALANCE_COARSE_STEPS = 50
+"""Largest number of RK4 steps of the combustor and the generator in the balance's first
+round: the same compiled steps, a quarter of the work at the default 200. Its fixed point
+lies within 0.06 K of the fine march's (M8-M16), an error the next round's extrapolation
+squares like its own (docs/model-notes.md, "Thermal balance")."""
 BALANCE_RETRY_ROUNDS = 4
 """Rounds of :func:`~mhdscram.analysis.evaluate`'s second call of a design whose balance
 :data:`BALANCE_ROUNDS` rounds left between :data:`BALANCE_TOLERANCE` and
@@ -89,10 +95,12 @@ def _radians(design):
 
 
 def hot_section(entry: FlowState, air_flow, design: dict, fuel_total_temperature,
-                config: EngineConfig):
+                config: EngineConfig, march_steps: int | None = None):
     """Mixer, combustor, generator and their cooling for one fuel injection temperature.
 
-    ``entry`` is the inlet-exit state (with its area), ``air_flow`` the captured air [kg/s].
+    ``entry`` is the inlet-exit state (with its area), ``air_flow`` the captured air [kg/s];
+    ``march_steps``: at most this many RK4 steps in the combustor and in the generator
+    (default: the config's).
     """
     theta_b, theta_m = _radians(design)
     mixed = mix(entry, air_area=entry.area, air_flow=air_flow,
@@ -100,11 +108,13 @@ def hot_section(entry: FlowState, air_flow, design: dict, fuel_total_temperature
                 options=config.thermo)
     burner = combustor(_seeded(mixed.outflow, design, config), mass_flow=mixed.mass_flow,
                        burn_velocity=entry.velocity, fuel_moles=mixed.fuel_moles,
-                       angle=theta_b, length=design["combustor_length"], config=config)
+                       angle=theta_b, length=design["combustor_length"], config=config,
+                       steps=_at_most(config.combustor_steps, march_steps))
     gen = generator(burner.outflow, mass_flow=mixed.mass_flow,
                     magnetic_field=design["magnetic_field"], load_factor=design["load_factor"],
                     conductivity=design["conductivity"], angle=theta_m,
-                    length=design["generator_length"], config=config)
+                    length=design["generator_length"], config=config,
+                    steps=_at_most(config.generator_steps, march_steps))
     cooling = cooling_cascade(
         -mixed.mass_flow * gen.integral("wall_heat"), -mixed.mass_flow * burner.integral("wall_heat"),
         mixed.fuel_flow, fuel=config.fuel,
@@ -112,6 +122,10 @@ def hot_section(entry: FlowState, air_flow, design: dict, fuel_total_temperature
         combustor_wall_temperature=config.combustor_wall_temperature,
         softness=config.cooling_softness if config.smooth else None)
     return mixed, burner, gen, cooling
+
+
+def _at_most(steps: int, limit: int | None) -> int:
+    return steps if limit is None else min(steps, limit)
 
 
 def _seeded(state: FlowState, design: dict, config: EngineConfig) -> FlowState:
@@ -167,13 +181,20 @@ def inlet_for(mach, config: EngineConfig):
 def flowpath(mach, design: dict, config: EngineConfig = EngineConfig(),
              rounds: int = BALANCE_ROUNDS) -> Flowpath:
     """The whole engine for one design: floats in, floats out; MX in, MX out (the thermal
-    balance by ``rounds`` rounds of :func:`balance_fixed_point`)."""
+    balance by ``rounds`` rounds of :func:`balance_fixed_point`, the first marched in at
+    most :data:`BALANCE_COARSE_STEPS` steps)."""
     flight, intake = inlet_for(mach, config)
     entry, air_flow = intake.exit, intake.mass_flow
     root = nx.cached_solver("thermal_balance", config, lambda: _balance_root(config))
-    start = balance_fixed_point(
-        lambda t: hot_section(entry, air_flow, design, t, config)[3].injection_temperature,
-        rounds)
+
+    def injection(t, march_steps=None):
+        return hot_section(entry, air_flow, design, t, config,
+                           march_steps)[3].injection_temperature
+    coarse = balance_fixed_point(partial(injection, march_steps=BALANCE_COARSE_STEPS), 1)
+    # a coarse march that chokes where the fine one does not gives no start (NaN fails
+    # the test): the fine rounds then start from the guess
+    start = balance_fixed_point(injection, rounds - 1,
+                                nx.where(nx.fabs(coarse) < 1e4, coarse, INJECTION_GUESS))
     (t_inject,) = root([start / 1000.0], [design[k] for k in DESIGN]
                        + [getattr(entry, k) for k in ENTRY] + [air_flow])
     mixed, burner, gen, cooling = hot_section(entry, air_flow, design, 1000.0 * t_inject, config)

@@ -250,14 +250,19 @@ def test_mach_outside_the_model_range_and_wrong_types():
 
 def test_flight_mach_range_is_where_the_engine_can_run():
     """MACH_RANGE is 7-20 (docs/model-notes.md, Flight Mach range): at M6.5 the combustor
-    chokes (M < 1 within its first 0.2 m) at every angle up to 10 deg, beyond where the
-    choke rule stalls; at M7 the rule opens it to 4.4 deg; M20 still runs."""
+    chokes 0.135 m in and opening it does not move the choke point, so the choke rule
+    stalls (the range check keeps evaluate from getting there: the rule is called
+    directly); at M7 the rule opens it to 4.4 deg; M20 still runs. (The marched profile of
+    a choked flowpath is no evidence: its thermal balance has no root, and where its
+    passes stop depends on the iteration.)"""
+    from mhdscram.analysis import _solve_with_choke_rule
+
     assert ms.MACH_RANGE == (7.0, 20.0)
     with pytest.raises(ms.InputError, match="mach"):
         ms.evaluate(6.9)
-    for angle in (0.0, 5.0, 10.0):
-        states = flowpath(6.5, dict(BASE_CASE, combustor_angle_deg=angle)).combustor
-        assert np.nanmin(states.profile_states().mach) < 1.0
+    with pytest.raises(ms.ModelLimitError, match=r"combustor \(x = 0\.1350 m .*cannot be "
+                                                 "unchoked"):
+        _solve_with_choke_rule(6.5, dict(BASE_CASE), EngineConfig())
     assert ms.evaluate(7.0).combustor_angle_deg == pytest.approx(4.4, abs=1e-9)
     assert math.isfinite(ms.evaluate(20.0).isp)
 

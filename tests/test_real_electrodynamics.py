@@ -99,8 +99,10 @@ def test_default_generator_is_unchanged(thesis):
     and segmented electrodes do not see beta (J_y does not depend on it). Re-measured when
     the thermal balance moved from Newton to Aitken's extrapolation: 1335189.6896628945
     before, whose Newton stop left T_f 2.9e-6 K from the root; the root itself (more
-    rounds) gives 1335189.6916470, 1.9e-12 relative from the value pinned here."""
-    assert thesis.electric_power == pytest.approx(1335189.6916495434, rel=1e-14)
+    rounds) gives 1335189.6916470. Re-measured when the balance's first round became
+    coarse (engine.BALANCE_COARSE_STEPS): 1335189.6916495434 before, 1.9e-12 from the
+    root; now 1.2e-11 from it (T_f 2.4e-8 K from the root, against 3.7e-9 K)."""
+    assert thesis.electric_power == pytest.approx(1335189.691663192, rel=1e-14)
     assert thesis.max_hall_parameter == 0.0 and thesis.max_hall_field == 0.0
     segmented = _evaluate("segmented_faraday")
     for name in ("electric_power", "lorentz_power", "joule_power", "isp", "total_isp",

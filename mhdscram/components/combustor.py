@@ -109,14 +109,13 @@ def _build(config: EngineConfig, effects: CombustorEffects, kind):
         sources = q1d.Sources(q_wall + release, -drag, area_rate / A, r_log, h_comp)
         return q1d.Rates(sources, gas, area_rate=area_rate, wall_heat=q_wall)
 
-    return q1d.build_march("combustor", rhs, PARAMETERS.size, config.combustor_steps, floor,
-                           config.jit)
+    return q1d.build_march("combustor", rhs, PARAMETERS.size, floor, config.jit)
 
 
 def combustor(inflow: FlowState, *, mass_flow, burn_velocity, fuel_moles=0.0, angle=0.0,
               length=None, config: EngineConfig = EngineConfig(),
               effects: CombustorEffects = CombustorEffects(),
-              heat_of_combustion=None) -> DuctResult:
+              heat_of_combustion=None, steps: int | None = None) -> DuctResult:
     """March the combustor from the mixed state ``inflow`` (its ``area`` set).
 
     Parameters
@@ -127,6 +126,7 @@ def combustor(inflow: FlowState, *, mass_flow, burn_velocity, fuel_moles=0.0, an
     angle : combustor expansion angle theta_B [rad]
     length : L_B [m] (default: ``config.geometry.combustor_length``)
     heat_of_combustion : q_comb [J/kg] (default: the fuel's, eq. 4.3.12)
+    steps : RK4 steps of the march (default: ``config.combustor_steps``)
     """
     kind = gas_kind(inflow.gas)
     nu0 = gas_moles(inflow.gas)
@@ -138,7 +138,7 @@ def combustor(inflow: FlowState, *, mass_flow, burn_velocity, fuel_moles=0.0, an
                         heat_of_combustion=q, tan_angle=nx.tan(angle))
     states = q1d.march(march, q1d.initial_state(inflow, inflow.area),
                        config.geometry.combustor_length if length is None else length,
-                       config.combustor_steps, p)
+                       config.combustor_steps if steps is None else steps, p)
 
     def gas_along(x):
         burned = config.chemistry.burning(x, rate)[0]

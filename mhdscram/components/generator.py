@@ -70,20 +70,21 @@ def _build(config: EngineConfig, effects: GeneratorEffects, kind):
         return q1d.Rates(sources, gas, area_rate=area_rate, wall_heat=q_wall, em_heat=dq_em,
                          em_work=dw_em)
 
-    return q1d.build_march("generator", rhs, PARAMETERS.size, config.generator_steps, floor,
-                           config.jit)
+    return q1d.build_march("generator", rhs, PARAMETERS.size, floor, config.jit)
 
 
 def generator(inflow: FlowState, *, mass_flow, magnetic_field, load_factor, conductivity,
               angle=0.0, length=None, config: EngineConfig = EngineConfig(),
-              effects: GeneratorEffects = GeneratorEffects()) -> DuctResult:
+              effects: GeneratorEffects = GeneratorEffects(),
+              steps: int | None = None) -> DuctResult:
     """March the MHD generator from ``inflow`` (its ``area`` set).
 
     Parameters
     ----------
     magnetic_field : B [T]; load_factor : eta = uB/E [-]; conductivity : sigma [S/m];
     angle : generator expansion angle theta_M [rad]; length : L_M [m] (default:
-    ``config.geometry.generator_length``)
+    ``config.geometry.generator_length``); steps : RK4 steps of the march (default:
+    ``config.generator_steps``)
     """
     kind = gas_kind(inflow.gas)
     moles = gas_moles(inflow.gas)
@@ -93,5 +94,5 @@ def generator(inflow: FlowState, *, mass_flow, magnetic_field, load_factor, cond
                         load_factor=load_factor, tan_angle=nx.tan(angle))
     states = q1d.march(march, q1d.initial_state(inflow, inflow.area),
                        config.geometry.generator_length if length is None else length,
-                       config.generator_steps, p)
+                       config.generator_steps if steps is None else steps, p)
     return duct_result(states, inflow, lambda x: inflow.gas, mass_flow)

@@ -108,8 +108,7 @@ def _build_closed(config: EngineConfig, effects: NozzleEffects, kind):
         return q1d.Rates(q1d.Sources(force=-drag, area_log=area_rate / A), gas,
                          area_rate=area_rate)
 
-    return q1d.build_march("nozzle_closed", rhs, CLOSED.size, config.nozzle_closed_steps, floor,
-                           config.jit)
+    return q1d.build_march("nozzle_closed", rhs, CLOSED.size, floor, config.jit)
 
 
 def _build_open(config: EngineConfig, effects: NozzleEffects, kind):
@@ -129,8 +128,7 @@ def _build_open(config: EngineConfig, effects: NozzleEffects, kind):
         return q1d.Rates(q1d.Sources(force=-drag, area_log=area_rate / A), gas,
                          area_rate=area_rate, top_force=P * width * slope)
 
-    return q1d.build_march("nozzle_open", rhs, OPEN.size, config.nozzle_open_steps, floor,
-                           config.jit)
+    return q1d.build_march("nozzle_open", rhs, OPEN.size, floor, config.jit)
 
 
 @dataclass(frozen=True, eq=False)

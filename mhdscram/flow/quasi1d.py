@@ -205,25 +205,48 @@ def _rk4_step(name, rhs, n_param, sonic_floor, compile_step=False):
         return ca.Function(f"{name}_rk4", [y, h, p], [y_next])
 
 
-def build_march(name: str, rhs: Callable, n_param: int, steps: int,
-                sonic_floor=None, compile_step=False) -> ca.Function:
-    """``march(y0, h, p) -> Y``: ``steps`` RK4 steps of size h; Y holds every state.
+class March:
+    """A compiled RK4 step and its marches: ``march(steps)`` is the ``casadi.Function``
+    ``(y0, h, p) -> Y`` of ``steps`` steps of size h, Y the N_STATE x (steps + 1) states
+    (its first column y0). Every count is a ``mapaccum`` of the same step, so a new count
+    compiles nothing; each is built once and kept."""
 
-    Y is N_STATE x (steps + 1), its first column y0. ``compile_step`` compiles
-    the step (an SX function) to C through CasADi's JIT when a compiler is
-    available: same operations, about ten times faster (benchmarks/).
-    """
-    step = _rk4_step(name, rhs, n_param, sonic_floor, compile_step)
-    accumulate = step.mapaccum(f"{name}_steps", steps, [0], [0])
-    y0 = ca.MX.sym("y0", N_STATE)
-    h = ca.MX.sym("h")
-    p = ca.MX.sym("p", n_param)
-    ys = accumulate(y0, ca.repmat(h, 1, steps), ca.repmat(p, 1, steps))
-    return ca.Function(f"{name}_march", [y0, h, p], [ca.horzcat(y0, ys)])
+    def __init__(self, name: str, step: ca.Function, n_param: int):
+        self.name = name
+        self.step = step
+        self.n_param = n_param
+        self._marches: dict[int, ca.Function] = {}
+
+    def __call__(self, steps: int) -> ca.Function:
+        if steps not in self._marches:
+            self._marches[steps] = self._build(steps)
+        return self._marches[steps]
+
+    def _build(self, steps: int) -> ca.Function:
+        # base = steps: one level of steps. CasADi's default nests the steps in levels of
+        # ten, and a derivative of each level marches its own steps again (the reverse of
+        # 200 steps marched them four times, docs/performance.md)
+        accumulate = self.step.mapaccum(f"{self.name}_steps{steps}", steps, [0], [0],
+                                        {"base": steps})
+        y0 = ca.MX.sym("y0", N_STATE)
+        h = ca.MX.sym("h")
+        p = ca.MX.sym("p", self.n_param)
+        ys = accumulate(y0, ca.repmat(h, 1, steps), ca.repmat(p, 1, steps))
+        return ca.Function(f"{self.name}_march{steps}", [y0, h, p], [ca.horzcat(y0, ys)])
 
 
-def march(function: ca.Function, y0, length, steps: int, p):
-    """Call a built march on floats or MX; returns the N_STATE x (steps+1) states."""
+def build_march(name: str, rhs: Callable, n_param: int, sonic_floor=None,
+                compile_step=False) -> March:
+    """The :class:`March` of the right-hand side ``rhs``. ``compile_step`` compiles the
+    step (an SX function) to C through CasADi's JIT when a compiler is available: same
+    operations, about ten times faster (benchmarks/)."""
+    return March(name, _rk4_step(name, rhs, n_param, sonic_floor, compile_step), n_param)
+
+
+def march(built: March, y0, length, steps: int, p):
+    """March ``steps`` steps of a built march on floats or MX; returns the N_STATE x
+    (steps+1) states."""
+    function = built(steps)
     h = length / steps
     args = [nx.stack(list(y0)), h, nx.stack(list(p))]
     if nx.is_symbolic(*args):
