@@ -188,16 +188,19 @@ def _call(function, mach, design: dict) -> tuple[dict | None, bool]:
 
 
 def _call_converged(config: EngineConfig, mach, design: dict) -> tuple[dict | None, bool]:
-    """:func:`_call` of the config's engine function; where every output is finite, the
-    flow supersonic everywhere, but the thermal balance only slow (its residual above the
-    tolerance, below :data:`~mhdscram.engine.BALANCE_RETRY_RESIDUAL`: a kink in the
-    cooling cascade's map near its root), again with
-    :data:`~mhdscram.engine.BALANCE_RETRY_ROUNDS` rounds (the same compiled marches). A
-    march that passed Mach 1 has no balance to converge: it is not retried."""
+    """:func:`_call` of the config's engine function; where every output is finite and the
+    flow supersonic, but the thermal balance's residual is above
+    :data:`~mhdscram.engine.BALANCE_ACCURACY` and below
+    :data:`~mhdscram.engine.BALANCE_RETRY_RESIDUAL` (a balance that is only slow: a kink
+    in the cooling cascade's map near its root, or its curvature near choking), again
+    with :data:`~mhdscram.engine.BALANCE_RETRY_ROUNDS` rounds (the same compiled marches).
+    A call whose march passed Mach 1 is not repeated: the choke rule or the model-limit
+    check deal with it."""
     out, holds = _call(eng.packed_engine_function(config), mach, design)
-    if holds or out is None or not all(np.all(np.isfinite(v)) for v in out.values()) \
+    if out is None or not all(np.all(np.isfinite(v)) for v in out.values()) \
             or min(out["min_mach_combustor"], out["min_mach_generator"]) <= 1.0 \
-            or abs(out["balance_residual"]) > eng.BALANCE_RETRY_RESIDUAL:
+            or not eng.BALANCE_ACCURACY < abs(out["balance_residual"]) \
+            <= eng.BALANCE_RETRY_RESIDUAL:
         return out, holds
     return _call(eng.packed_engine_function(config, eng.BALANCE_RETRY_ROUNDS), mach, design)
 

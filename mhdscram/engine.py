@@ -50,16 +50,22 @@ BALANCE_ROUNDS = 2
 balance in the engine function, the first with the coarse march of
 :data:`BALANCE_COARSE_STEPS`. The cascade is a strong contraction (|dT_fB/dT_f| < 0.2
 over M8-M16), so each round squares the error: from the 500 K start two rounds land
-within 1e-6 K of the root at the base cases (docs/performance.md), tighter than the
-thesis' 1e-3 relative stop."""
+within 1e-6 K of the root at the base cases and at 84 % of a grid of unchoked designs,
+within :data:`BALANCE_ACCURACY` at 99.3 % (docs/model-notes.md, "Thermal balance"),
+tighter than the thesis' 1e-3 relative stop."""
 BALANCE_COARSE_STEPS = 50
 """Largest number of RK4 steps of the combustor and the generator in the balance's first
 round: the same compiled steps, a quarter of the work at the default 200. Its fixed point
 lies within 0.06 K of the fine march's (M8-M16), an error the next round's extrapolation
 squares like its own (docs/model-notes.md, "Thermal balance")."""
+BALANCE_ACCURACY = 1e-5
+"""Largest residual [K] :func:`~mhdscram.analysis.evaluate` accepts without a second
+call of the engine with :data:`BALANCE_RETRY_ROUNDS` rounds. Near choking the cascade's
+map is strongly curved and two rounds can leave 2e-4 K (M10, 3 T, theta_M 1.25 deg),
+which moves the delivered power by 2.4e-5 relative there."""
 BALANCE_RETRY_ROUNDS = 4
 """Rounds of :func:`~mhdscram.analysis.evaluate`'s second call of a design whose balance
-:data:`BALANCE_ROUNDS` rounds left between :data:`BALANCE_TOLERANCE` and
+:data:`BALANCE_ROUNDS` rounds left between :data:`BALANCE_ACCURACY` and
 :data:`BALANCE_RETRY_RESIDUAL` with every output finite: where the cooling cascade's map
 has a kink near the root (its slope jumps from -0.08 to -0.37 at M12, 2.5 T, eta 1.22,
 theta_M 15 deg) two rounds leave 0.012 K, four 5.7e-13 K."""
@@ -68,8 +74,9 @@ BALANCE_RETRY_RESIDUAL = 1.0
 call (a choked exact march leaves its passes jumping by far more)."""
 BALANCE_TOLERANCE = 1e-3
 """Largest thermal-balance residual |T_fB(T_f) - T_f| [K] (output ``balance_residual``)
-of a converged balance: the rounds reach 1e-6 K where the flow is unchoked; more means
-the fixed point failed (in practice: a choked exact march, whose numbers mean nothing).
+of a converged balance (:data:`BALANCE_ACCURACY` after :func:`mhdscram.evaluate`'s
+second call where the flow is unchoked); more means the fixed point failed (in practice:
+a choked exact march, whose numbers mean nothing).
 :func:`mhdscram.evaluate` reports it as a model limit."""
 
 
@@ -162,6 +169,18 @@ def _balance_root(config: EngineConfig) -> nx.ImplicitSolver:
                              np_=len(DESIGN) + len(ENTRY) + 1, symbol=ca.MX, max_iter=0)
 
 
+def balance_temperature(injection, rounds: int):
+    """T_f of the balance from ``injection(T_f, march_steps)`` (the cooling's injection
+    temperature after a pass marched in at most ``march_steps`` steps; None: the config's):
+    one round of the coarse march of :data:`BALANCE_COARSE_STEPS`, then ``rounds`` - 1 fine
+    rounds from its result, or from :data:`INJECTION_GUESS` where that is no temperature
+    (NaN: a smooth march past its choked margin)."""
+    coarse = balance_fixed_point(partial(injection, march_steps=BALANCE_COARSE_STEPS), 1)
+    usable = nx.logical_and(coarse > 0.0, coarse < 1e4)
+    return balance_fixed_point(partial(injection, march_steps=None), rounds - 1,
+                               nx.where(usable, coarse, INJECTION_GUESS))
+
+
 def balance_fixed_point(cascade, rounds: int, start=INJECTION_GUESS):
     """T_f = T_fB(T_f) (section 4.5) by ``rounds`` of two passes of ``cascade`` (T_f -> the
     cooling's injection temperature) and Aitken's extrapolation (:func:`numerics.aitken`)."""
@@ -181,20 +200,15 @@ def inlet_for(mach, config: EngineConfig):
 def flowpath(mach, design: dict, config: EngineConfig = EngineConfig(),
              rounds: int = BALANCE_ROUNDS) -> Flowpath:
     """The whole engine for one design: floats in, floats out; MX in, MX out (the thermal
-    balance by ``rounds`` rounds of :func:`balance_fixed_point`, the first marched in at
-    most :data:`BALANCE_COARSE_STEPS` steps)."""
+    balance by :func:`balance_temperature` in ``rounds`` rounds)."""
     flight, intake = inlet_for(mach, config)
     entry, air_flow = intake.exit, intake.mass_flow
     root = nx.cached_solver("thermal_balance", config, lambda: _balance_root(config))
 
-    def injection(t, march_steps=None):
+    def injection(t, march_steps):
         return hot_section(entry, air_flow, design, t, config,
                            march_steps)[3].injection_temperature
-    coarse = balance_fixed_point(partial(injection, march_steps=BALANCE_COARSE_STEPS), 1)
-    # a coarse march that chokes where the fine one does not gives no start (NaN fails
-    # the test): the fine rounds then start from the guess
-    start = balance_fixed_point(injection, rounds - 1,
-                                nx.where(nx.fabs(coarse) < 1e4, coarse, INJECTION_GUESS))
+    start = balance_temperature(injection, rounds)
     (t_inject,) = root([start / 1000.0], [design[k] for k in DESIGN]
                        + [getattr(entry, k) for k in ENTRY] + [air_flow])
     mixed, burner, gen, cooling = hot_section(entry, air_flow, design, 1000.0 * t_inject, config)

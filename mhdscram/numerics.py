@@ -143,14 +143,16 @@ def newton(residual: Callable, derivative: Callable, x0, iterations: int):
     it where an explicit guess is already close (quadratic convergence then
     reaches machine precision in a few steps).
 
-    Derivatives are the implicit function's: the iterates before the last step and
+    First derivatives are the implicit function's: the iterates before the last step and
     its slope are :func:`detach`-ed, so AD differentiates only the last step,
     x_n = x_{n-1} - r(x_{n-1}) / r'(x_{n-1}), which gives dx/dp = -r_p / r_x at x_{n-1}:
     the derivative of the root, exact up to terms of the order of the last residual.
     Differentiating every unrolled step would give the same to that order at several
-    times the cost (each step's residual, slope and their derivatives again).
+    times the cost (each step's residual, slope and their derivatives again). Second
+    derivatives are not the root's (the slope is held fixed): nothing here uses them
+    (the optimiser's Hessian is a limited-memory one, docs/model-notes.md).
     """
-    if iterations == 0:
+    if iterations <= 0:
         return x0
     x = x0
     for _ in range(iterations - 1):
@@ -163,17 +165,19 @@ _SPLIT = 2.0**26
 
 
 def detach(x):
-    """``x`` with a zero derivative, its value kept to within 2^-52 (absolute, below).
+    """``x`` with a zero derivative, its value kept to 2^-52 in absolute terms.
 
     Floats pass unchanged. On CasADi input (SX or MX: CasADi's own ``stop_diff`` takes
     MX only) x is rebuilt from two ``floor``s, whose derivative is zero: hi = floor(x
-    2^26) 2^-26, then the remainder x - hi (in [0, 2^-26), exact) to the 2^-52 grid,
-    floor((x - hi) 2^52) 2^-52. For the O(1) iterates of :func:`newton` (Mach numbers,
-    angles, logarithms) that is the last bit or two."""
+    2^26) 2^-26, then the remainder x - hi (in [0, 2^-26)) to the 2^-52 grid,
+    floor((x - hi) 2^52) 2^-52; from |x| = 2^52, where every double is a whole number,
+    floor(x) itself (infinities too). For the O(1) iterates of :func:`newton` (Mach
+    numbers, angles, logarithms) and temperatures in K that is the last bit or two."""
     if not is_casadi(x):
         return x
     hi = ca.floor(x * _SPLIT) / _SPLIT
-    return hi + ca.floor((x - hi) * _SPLIT**2) / _SPLIT**2
+    rebuilt = hi + ca.floor((x - hi) * _SPLIT**2) / _SPLIT**2
+    return ca.if_else(ca.fabs(x) >= 2.0**52, ca.floor(x), rebuilt)
 
 
 def aitken(x0, x1, x2, max_slope=0.9):

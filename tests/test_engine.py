@@ -150,6 +150,96 @@ def test_a_balance_two_rounds_leave_short_is_evaluated_again_with_more():
     assert float(two["total_isp"]) == pytest.approx(r.total_isp, rel=1e-5)
 
 
+NEAR_CHOKE = {"magnetic_field": 3.0, "generator_angle_deg": 1.25}
+"""An M10 design whose generator runs down to Mach 1.03: the cascade's map is strongly
+curved and two rounds leave 1.8e-4 K (review of the coarse first round)."""
+
+
+def test_a_near_choke_balance_is_evaluated_again_to_the_accuracy():
+    from mhdscram import engine
+    from mhdscram.analysis import _call
+
+    design = {**BASE_CASE, **NEAR_CHOKE}
+    two = engine_function(10.0).call(design)
+    residual = abs(float(two["balance_residual"]))
+    assert engine.BALANCE_ACCURACY < residual < engine.BALANCE_TOLERANCE  # the case's point
+    assert 1.0 < float(two["min_mach_generator"]) < 1.05
+    r = ms.evaluate(10.0, choke_rule=False, **NEAR_CHOKE)
+    four, holds = _call(engine.packed_engine_function(EngineConfig(),
+                                                      engine.BALANCE_RETRY_ROUNDS), 10.0, design)
+    assert holds and abs(four["balance_residual"]) < 1e-9
+    assert r.electric_power == four["electric_power"]  # evaluate took the second call
+    # what the second call corrects: 2.4e-5 relative in the delivered power (measured)
+    assert abs(float(two["electric_power"]) / r.electric_power - 1.0) > 1e-5
+
+
+def test_a_choked_call_is_not_repeated(monkeypatch):
+    """The retry is for a slow balance of a supersonic flow: at M8 the thermally perfect
+    combustor chokes at theta_B = 0, and that call is made once (the choke rule then
+    opens the combustor)."""
+    from mhdscram import analysis
+
+    calls = []
+    real = analysis._call
+
+    def counted(*args):
+        calls.append(args[0])
+        return real(*args)
+    monkeypatch.setattr(analysis, "_call", counted)
+    config = EngineConfig(enthalpy="thermally_perfect")
+    out, holds = analysis._call_converged(config, 8.0, dict(BASE_CASE))
+    assert not holds and len(calls) == 1
+    assert min(out["min_mach_combustor"], out["min_mach_generator"]) <= 1.0
+
+
+def test_the_coarse_round_keeps_a_coarser_march_and_falls_back_on_no_number():
+    from mhdscram import engine
+
+    passes = []
+
+    def injection(t, march_steps):
+        passes.append(march_steps)
+        return math.nan if march_steps is not None else 300.0 + 0.1 * (t - 300.0)
+    assert engine.balance_temperature(injection, 2) == pytest.approx(300.0, abs=1e-9)
+    assert passes == [engine.BALANCE_COARSE_STEPS] * 2 + [None] * 2
+    fine = engine.balance_fixed_point(lambda t: injection(t, None), 1)
+    assert engine.balance_temperature(injection, 2) == fine  # from the 500 K guess
+    # the coarse round marches at most 50 steps: a 30-step combustor keeps its own
+    config = EngineConfig(combustor_steps=30, generator_steps=200)
+    intake = engine.inlet_for(12.0, config)[1]
+    _, burner, gen, _ = engine.hot_section(intake.exit, intake.mass_flow, dict(BASE_CASE),
+                                           500.0, config, engine.BALANCE_COARSE_STEPS)
+    assert burner.row("x").size == 31 and gen.row("x").size == 51
+
+
+def test_a_march_of_any_step_count_uses_the_same_compiled_step():
+    from mhdscram.flow import quasi1d as q1d
+
+    def rhs(y, p):
+        return q1d.Rates(q1d.Sources(force=-p[0] * y[0]), _Air())
+
+    built = q1d.build_march("decay", rhs, 1)
+    a, b = built(10), built(40)
+    assert built(10) is a  # kept
+    # the same step object (hash: the underlying function) inside both marches
+    assert hash(a.find_function("decay_rk4")) == hash(b.find_function("decay_rk4")) \
+        == hash(built.step)
+    y0 = [1000.0, 300.0, 1e5, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    coarse, fine = (q1d.march(built, y0, 1.0, n, [0.1]) for n in (10, 40))
+    assert coarse.shape == (q1d.N_STATE, 11) and fine.shape == (q1d.N_STATE, 41)
+    assert coarse[0, -1] == pytest.approx(fine[0, -1], rel=1e-4)
+
+
+class _Air:
+    """A calorically perfect gas for the march test (Cp 1004.5, R 287)."""
+
+    R = 287.0
+
+    @staticmethod
+    def dh_dT(T):
+        return 1004.5 + 0.0 * T
+
+
 def test_every_input_derivative_matches_central_differences():
     """Through the balance's implicit derivative at its converged fixed point: exact
     up to terms of the order of the residual (1e-6 K), so to 1e-6 relative here."""

@@ -1,5 +1,7 @@
 """The numerics layer: dispatch, smooth kinks, Newton, implicit solves."""
 
+import math
+
 import casadi as ca
 import numpy as np
 import pytest
@@ -55,6 +57,9 @@ def test_detach_keeps_the_value_to_2e_52_and_has_no_derivative(symbol):
         detached, slope = (float(v) for v in f(value))
         assert 0.0 <= value - detached < 2.0**-52 + 1e-30  # every bit above 2^-52 kept
         assert slope == detached  # d(x detach(x))/dx = detach(x): no derivative of detach
+    huge = ca.Function("g", [x], [nx.detach(x)])
+    assert [float(huge(v)) for v in (2.0**60, -1e300, math.inf)] == [2.0**60, -1e300, math.inf]
+    assert math.isnan(float(huge(math.nan)))
     assert nx.detach(0.7) == 0.7  # floats pass unchanged
 
 

@@ -223,11 +223,12 @@ class March:
         return self._marches[steps]
 
     def _build(self, steps: int) -> ca.Function:
-        # base = steps: one level of steps. CasADi's default nests the steps in levels of
-        # ten, and a derivative of each level marches its own steps again (the reverse of
-        # 200 steps marched them four times, docs/performance.md)
+        # base = steps: one level of steps (CasADi asks for a base of at least 2). Its
+        # default nests the steps in levels of ten, and a derivative of each level marches
+        # its own steps again (the reverse of 200 steps marched them four times,
+        # docs/performance.md)
         accumulate = self.step.mapaccum(f"{self.name}_steps{steps}", steps, [0], [0],
-                                        {"base": steps})
+                                        {"base": max(steps, 2)})
         y0 = ca.MX.sym("y0", N_STATE)
         h = ca.MX.sym("h")
         p = ca.MX.sym("p", self.n_param)
