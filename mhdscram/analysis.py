@@ -197,10 +197,10 @@ def _call_converged(config: EngineConfig, mach, design: dict) -> tuple[dict | No
     A call whose march passed Mach 1 is not repeated: the choke rule or the model-limit
     check deal with it."""
     out, holds = _call(eng.packed_engine_function(config), mach, design)
-    if out is None or not all(np.all(np.isfinite(v)) for v in out.values()) \
+    if out is None or not eng.BALANCE_ACCURACY < abs(out["balance_residual"]) \
+            <= eng.BALANCE_RETRY_RESIDUAL \
             or min(out["min_mach_combustor"], out["min_mach_generator"]) <= 1.0 \
-            or not eng.BALANCE_ACCURACY < abs(out["balance_residual"]) \
-            <= eng.BALANCE_RETRY_RESIDUAL:
+            or not all(np.all(np.isfinite(v)) for v in out.values()):
         return out, holds
     return _call(eng.packed_engine_function(config, eng.BALANCE_RETRY_ROUNDS), mach, design)
 
