@@ -16,13 +16,14 @@ import contextlib
 import io
 import math
 import numbers
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, dataclass, field, fields, replace
 
 import numpy as np
 
 from . import engine as eng
 from . import numerics as nx
-from .components.models import SeededConductivity
+from .components.models import (CHEMISTRY_MODELS, CONDUCTIVITY_MODELS, ELECTRODES,
+                                SeededConductivity)
 from .config import EngineConfig
 from .registry import DESIGN, INPUTS
 from .errors import InputError, ModelLimitError
@@ -107,9 +108,16 @@ class EngineResult:
     options: dict = field(repr=False)
 
     def to_dict(self) -> dict:
-        """Plain JSON-ready data (floats, lists, dicts)."""
+        """Plain JSON-ready data (floats, lists, dicts): every field but the design inputs
+        the configuration's models ignore (``conductivity`` under the seeded plasma), and
+        ``physics``, every physics option by its registry name (:func:`physics_options`)."""
         data = asdict(self)
         data["profiles"] = {k: [float(v) for v in arr] for k, arr in self.profiles.items()}
+        options = data.pop("options")
+        data["physics"] = options.pop("physics", {})
+        for name in options.pop("ignored_inputs", ()):
+            data.pop(name, None)
+        data["options"] = options
         return data
 
 
@@ -122,6 +130,39 @@ DESIGN_RANGES = {name: (i.lower, i.upper, "" if i.unit == "-" else i.unit)
                  for name, i in INPUTS.items()}
 """Physical range of each design input: (lowest, highest, unit), from the input registry;
 angles below the highest."""
+
+
+MODEL_SLOTS = {"chemistry": CHEMISTRY_MODELS, "conductivity_model": CONDUCTIVITY_MODELS,
+               "electrodes": ELECTRODES}
+"""EngineConfig's model slots and the registry of each (components/models.py)."""
+
+
+def model_name(model, models: dict) -> str:
+    """The registry name of a model object (its class name if it is not registered)."""
+    return next((name for name, kind in models.items() if type(model) is kind),
+                type(model).__name__)
+
+
+def physics_options(config: EngineConfig) -> dict:
+    """Every physics option of ``config``: the enthalpy, each model slot by its registry
+    name followed by that model's own constants (the seeded plasma's ``seed``, the
+    constant conductivity's ``hall_parameter_per_tesla``, ...) and the magnet's constants.
+    The seed element appears only where a model uses it."""
+    options = {"enthalpy": config.enthalpy}
+    for slot, models in MODEL_SLOTS.items():
+        model = getattr(config, slot)
+        options[slot] = model_name(model, models)
+        options.update({f.name: getattr(model, f.name) for f in fields(model)})
+    options["magnet_volume_factor"] = config.magnet_volume_factor
+    if config.magnet_specific_stored_energy is not None:
+        options["magnet_specific_stored_energy"] = config.magnet_specific_stored_energy
+    return options
+
+
+def ignored_inputs(config: EngineConfig) -> tuple:
+    """Design inputs the configuration's models do not use: ``conductivity`` where the
+    seeded plasma computes sigma (docs/model-notes.md, "Seeded conductivity")."""
+    return ("conductivity",) if isinstance(config.conductivity_model, SeededConductivity) else ()
 
 
 def range_issue(name, value):
@@ -390,7 +431,8 @@ def _result(mach, design, mhd, out, config: EngineConfig) -> EngineResult:
     forces = {name: out[f"force_{name}"] for name in eng.FORCES}
     profiles = {name: np.asarray(out[f"profile.{name}"]) for name in eng.PROFILE_FIELDS}
     geo = _geometry(config, design)
-    options = {"enthalpy": config.enthalpy, "formulation": config.formulation,
+    options = {"physics": physics_options(config), "ignored_inputs": ignored_inputs(config),
+               "enthalpy": config.enthalpy, "formulation": config.formulation,
                "lengths": [geo.combustor_length, geo.combustor_length + geo.generator_length,
                            geo.combustor_length + geo.generator_length + geo.nozzle_length],
                "steps": {"combustor": config.combustor_steps,

@@ -13,6 +13,7 @@ from .gas.equilibrium import SEEDS
 from .gas.fuel import Fuel
 from .flow.geometry import Geometry
 from .gas.thermo import ThermoOptions
+from .errors import OptionError
 
 
 @dataclass(frozen=True)
@@ -125,7 +126,7 @@ class EngineConfig:
 
     def __post_init__(self):
         if self.seed not in SEEDS:
-            raise ValueError(f"seed must be one of {', '.join(map(repr, SEEDS))}, "
+            raise OptionError("seed", f"seed must be one of {', '.join(map(repr, SEEDS))}, "
                              f"not {self.seed!r}")
         if self.hall_parameter_per_tesla is not None:
             object.__setattr__(self, "conductivity_model", _constant_with_mobility(
@@ -138,30 +139,30 @@ class EngineConfig:
             if isinstance(getattr(self, name), str):
                 object.__setattr__(self, name, _model(name, getattr(self, name), models))
         if self.enthalpy not in ("thesis", "thermally_perfect"):
-            raise ValueError(
-                f"enthalpy must be 'thesis' or 'thermally_perfect', not {self.enthalpy!r}")
+            raise OptionError(
+                "enthalpy", f"enthalpy must be 'thesis' or 'thermally_perfect', not {self.enthalpy!r}")
         if self.formulation not in ("exact", "smooth"):
-            raise ValueError(f"formulation must be 'exact' or 'smooth', not {self.formulation!r}")
+            raise OptionError("formulation", f"formulation must be 'exact' or 'smooth', not {self.formulation!r}")
         if self.chemistry.equilibrium and self.enthalpy != "thermally_perfect":
-            raise ValueError("chemistry='equilibrium' needs enthalpy='thermally_perfect': its "
+            raise OptionError("chemistry", "chemistry='equilibrium' needs enthalpy='thermally_perfect': its "
                              "energy equation carries the heats of formation (h = integral of "
                              "Cp dT plus h_f), which the thesis' h = Cp T cannot represent")
         for f in fields(self):
             value = getattr(self, f.name)
             if f.name.endswith("_steps") and not (isinstance(value, int) and value >= 4):
-                raise ValueError(f"{f.name} must be an integer >= 4, got {value!r}")
+                raise OptionError(f.name, f"{f.name} must be an integer >= 4, got {value!r}")
         for name in ("cp_blend_width", "wall_heat_softness", "cooling_softness", "sonic_floor",
                      "chemical_time", "burn_rate_coefficient", "choke_step_deg"):
             if not getattr(self, name) > 0:
-                raise ValueError(f"{name} must be positive, got {getattr(self, name)}")
+                raise OptionError(name, f"{name} must be positive, got {getattr(self, name)}")
         if self.choked_margin is not None and not self.choked_margin > 0:
-            raise ValueError(f"choked_margin must be positive or None, got {self.choked_margin!r}")
+            raise OptionError("choked_margin", f"choked_margin must be positive or None, got {self.choked_margin!r}")
         if not self.magnet_volume_factor >= 1.0:
-            raise ValueError(f"magnet_volume_factor must be at least 1, got "
+            raise OptionError("magnet_volume_factor", f"magnet_volume_factor must be at least 1, got "
                              f"{self.magnet_volume_factor!r}")
         if self.magnet_specific_stored_energy is not None and \
                 not self.magnet_specific_stored_energy > 0:
-            raise ValueError("magnet_specific_stored_energy must be positive [J/kg], got "
+            raise OptionError("magnet_specific_stored_energy", "magnet_specific_stored_energy must be positive [J/kg], got "
                              f"{self.magnet_specific_stored_energy!r}")
 
     @property
@@ -186,9 +187,12 @@ class EngineConfig:
 
 def _constant_with_mobility(model, mobility) -> ConstantConductivity:
     """``ConstantConductivity(mobility)``, if ``model`` is the constant conductivity."""
-    constant = ConstantConductivity(mobility)  # checks the number
+    try:
+        constant = ConstantConductivity(mobility)  # checks the number
+    except ValueError as error:
+        raise OptionError("hall_parameter_per_tesla", str(error)) from None
     if model not in ("constant", ConstantConductivity(), constant):
-        raise ValueError("hall_parameter_per_tesla sets beta = mu_e B of conductivity_model "
+        raise OptionError("hall_parameter_per_tesla", "hall_parameter_per_tesla sets beta = mu_e B of conductivity_model "
                          f"'constant' only, not of {model!r} (the seeded plasma computes beta)")
     return constant
 
@@ -196,5 +200,5 @@ def _constant_with_mobility(model, mobility) -> ConstantConductivity:
 def _model(name, value, models):
     """The default model object of the ``models`` entry ``value`` of field ``name``."""
     if value not in models:
-        raise ValueError(f"{name} must be one of {', '.join(map(repr, models))}, not {value!r}")
+        raise OptionError(name, f"{name} must be one of {', '.join(map(repr, models))}, not {value!r}")
     return models[value]()

@@ -31,3 +31,13 @@ class InputError(MhdscramError, ValueError):
         self.field = field
         self.reason = reason
         super().__init__(f"{field}: {reason}")
+
+
+class OptionError(InputError):
+    """An option of :class:`~mhdscram.config.EngineConfig` is wrong: ``field`` names it,
+    the message is a whole sentence that starts with it (``seed must be one of 'K', 'Cs',
+    not 'Na'``)."""
+
+    def __init__(self, field: str, message: str):
+        super().__init__(field, message)
+        self.args = (message,)

@@ -24,10 +24,12 @@ from typing import Callable
 
 import yaml
 
-from ..analysis import MACH_RANGE, SCALARS, range_issue
+from ..analysis import MACH_RANGE, SCALARS, ignored_inputs, range_issue
+from ..components.models import SeededConductivity
 from ..config import EngineConfig
 from ..errors import MhdscramError
 from ..registry import BASE_CASE, DESIGN, INPUTS, PATH_CONSTRAINTS
+from ..registry import OUTPUTS as OUTPUT_REGISTRY
 
 SCHEMA_VERSION = 1
 NAME = re.compile(r"[A-Za-z0-9_.-]+")
@@ -425,12 +427,21 @@ def _number(value) -> bool:
     return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
 
 
+def name_issue(name):
+    """Why ``name`` cannot name an output folder (results/NAME), or None: letters, digits,
+    '.', '_' and '-', and not a path (``.``, ``..``)."""
+    if not isinstance(name, str) or not NAME.fullmatch(name) or set(name) == {"."}:
+        return ("must be letters, digits, '.', '_' or '-' and not a path such as '..' (it "
+                f"names the output folder), got {name!r}")
+    return None
+
+
 def _check_problem(p: Problem) -> list:
     """Semantic checks shared by code-built and file-loaded problems: (path, message)."""
     issues = []
-    if not isinstance(p.name, str) or not NAME.fullmatch(p.name):
-        issues.append(("name", "must be letters, digits, '.', '_' or '-' (it names the "
-                               f"output folder), got {p.name!r}"))
+    reason = name_issue(p.name)
+    if reason is not None:
+        issues.append(("name", reason))
     reason = range_issue("mach", p.mach)
     if reason is not None:
         issues.append(("flight.mach", reason + (" (the model's range)" if "outside" in reason
@@ -489,18 +500,72 @@ def _check_problem(p: Problem) -> list:
     return issues
 
 
+MAX_STEPS = 2000
+"""Largest RK4 step count of a march a problem may ask for (``physics.*_steps``): ten times
+the thesis' 200, five times the 400-step march the real-physics study checks its step
+counts against (docs/real-physics.md); more buys no accuracy and only memory and time."""
+
+
+def _config_issue(error, physics) -> tuple:
+    field = getattr(error, "field", None) or str(error).split(" ")[0]
+    return (f"physics.{field}" if field in physics else "physics", str(error))
+
+
 def _physics_issues(p: Problem) -> list:
-    """The physics options must make an EngineConfig; its error names the option."""
+    """The physics options must make an EngineConfig: each option alone (every bad one is
+    reported at once, its error naming it), then all of them together; step counts are
+    capped at :data:`MAX_STEPS`."""
     unknown = [k for k in p.physics if k not in PHYSICS or k == "enthalpy"]
     if unknown:
         return [(f"physics.{k}", f"unknown key; allowed: {', '.join(sorted(PHYSICS))}")
                 for k in unknown]
+    issues = [(f"physics.{k}", f"must be at most {MAX_STEPS} (the step-count cap), got {v!r}")
+              for k, v in p.physics.items()
+              if k.endswith("_steps") and _number(v) and v > MAX_STEPS]
+    for key, value in p.physics.items():
+        if any(path == f"physics.{key}" for path, _ in issues):
+            continue
+        try:
+            EngineConfig(enthalpy=p.enthalpy, **{key: value})
+        except (ValueError, TypeError) as error:
+            issues.append(_config_issue(error, p.physics))
+    if issues:
+        return issues
     try:
-        p.config()
+        config = p.config()
     except (ValueError, TypeError) as error:
-        name = str(error).split(" ")[0]
-        return [(f"physics.{name}" if name in p.physics else "physics", str(error))]
-    return []
+        return [_config_issue(error, p.physics)]
+    return _model_issues(p, config)
+
+
+def _model_issues(p: Problem, config: EngineConfig) -> list:
+    """What the models need of the design: the seeded plasma a positive seed fraction (its
+    electrons come from the seed) and no conductivity to choose; an output computed only
+    with a configuration constant (``magnet_mass``) that constant."""
+    issues = []
+    variables = {v.name: v for v in p.design_variables}
+    if isinstance(config.conductivity_model, SeededConductivity):
+        seed = variables.get("seed_mass_fraction")
+        if seed is not None:
+            if _number(seed.lower) and not seed.lower > 0:
+                issues.append(("design_variables.seed_mass_fraction.lower",
+                               "must be positive with conductivity_model 'seeded' (the "
+                               "plasma's electrons come from the seed)"))
+        elif not fixed_design(p.fixed, variables)["seed_mass_fraction"] > 0:
+            issues.append(("physics.conductivity_model",
+                           "'seeded' needs seed_mass_fraction > 0: make it a design variable "
+                           "with a positive lower bound or give fixed.seed_mass_fraction"))
+        for name in ignored_inputs(config):
+            if name in variables:
+                issues.append((f"design_variables.{name}", f"is not used by conductivity_model "
+                               "'seeded' (sigma comes from the plasma); remove it"))
+    named = [(f"objective.{p.sense}", p.objective)]
+    named += [(f"constraints.{c.name}", c.name) for c in p.constraints]
+    for path, name in named:
+        needs = OUTPUT_REGISTRY[name].needs if name in OUTPUT_REGISTRY else ""
+        if needs and getattr(config, needs) is None:
+            issues.append((path, f"{name} needs physics.{needs} (no default)"))
+    return issues
 
 
 def _check_range(name, value, path) -> list:
