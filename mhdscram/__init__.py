@@ -13,6 +13,7 @@ from .config import EngineConfig
 from .engine import engine_function
 from .errors import InputError, MhdscramError, ModelLimitError
 from .flow.geometry import Geometry
+from .design.core import DesignResult
 from .design.optimisation import Constraint, OptimisationResult, optimise
 from .design.problem import Bound, DesignVariable, Problem, ProblemError, load_problem
 from .flow.state import FlowState
@@ -23,7 +24,7 @@ from .gas.thermo import Mixture, PerfectGas, ThermoOptions, air
 from .numerics import clear_caches
 
 __all__ = [
-    "Bound", "Constraint", "DesignVariable", "OptimisationResult", "Problem", "ProblemError",
+    "Bound", "Constraint", "DesignResult", "DesignVariable", "OptimisationResult", "Problem", "ProblemError",
     "load_problem", "optimise", "Sweep", "SweepResult", "load_sweep", "run_sweep",
     "FrontResult", "MultiPointProblem", "MultiPointResult", "load_multipoint",
     "optimise_multipoint", "trade_off_front",

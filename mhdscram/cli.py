@@ -3,8 +3,15 @@
 Each sub-command is a function ``(args) -> int``. Errors the user can act on
 (:class:`~mhdscram.errors.MhdscramError`, a usage error) are printed as one line on
 stderr with exit code 1, never as a traceback. Exit codes: 0 done; 1 bad input;
-2 not converged or infeasible (the result is still written); 130 interrupted. Only this
-module prints, creates output folders and chooses exit codes.
+2 not converged or infeasible (the result is still written); 130 interrupted (Ctrl-C),
+143 terminated (SIGTERM). Only this module prints, claims output folders
+(:mod:`mhdscram.output`) and chooses exit codes.
+
+Run as a program (``mhdscram``, ``python -m mhdscram``), an interrupt is taken at once,
+wherever the work is (a C compile, a cache load, an IPOPT iteration, a figure): a
+watcher thread woken by the signal (``signal.set_wakeup_fd``) stops every rename of a
+result into place, removes the temporary files, stops the child processes, prints one
+line and ends the process. The folder keeps the files it had before.
 """
 
 from __future__ import annotations
@@ -13,16 +20,22 @@ import argparse
 import json
 import math
 import os
+import re
+import signal
 import sys
 import tempfile
+import threading
+import time
+from dataclasses import replace
 from pathlib import Path
 
-from . import __version__
-from .analysis import MACH_RANGE, evaluate
+from . import __version__, output
+from .analysis import MACH_RANGE, MODEL_SLOTS, evaluate, ignored_inputs, physics_options
 from .flow.atmosphere import flight_condition
 from .components.inlet import inlet
 from .config import EngineConfig
 from .errors import InputError, MhdscramError
+from .gas.equilibrium import SEEDS
 from .report import STATION_COLUMNS, engine_summary, table, validation_report
 from .flow.state import FlowState
 from .gas.thermo import PerfectGas, ThermoOptions, air
@@ -30,7 +43,10 @@ from .registry import BASE_CASE, INPUTS
 
 GAS_MODELS = ("thesis", "thermally-perfect", "calorically-perfect")
 EXIT_CODES = ("exit codes: 0 done; 1 bad input (one line per problem); 2 not converged or "
-              "infeasible (the result is still written); 130 interrupted")
+              "infeasible (the result is still written); 130 interrupted (Ctrl-C: nothing "
+              "half-written, the folder's earlier files kept); 141 output pipe closed")
+SCHEDULER = re.compile(r"[a-z][a-z0-9+.-]*://[^\s/:]+(:[0-9]{1,5})?/?")
+"""A Dask scheduler address, ``tcp://HOST:PORT``."""
 
 
 def _dashed(text: str) -> str:
@@ -47,8 +63,12 @@ class _Parser(argparse.ArgumentParser):
         self.exit(1, f"{self.prog}: error: {message}\n")
 
 
-def output_folder(path, default) -> Path:
-    """The output folder, created and checked writable before any work (MhdscramError)."""
+def output_folder(path, default, command: str | None = None, name: str | None = None,
+                  force: bool = False) -> Path:
+    """The output folder, created and checked writable before any work (MhdscramError);
+    given the ``command`` and the problem's ``name``, claimed for them
+    (:func:`mhdscram.output.claim`: locked, and refused if it holds other results unless
+    ``force``)."""
     out = Path(path) if path else Path(default)
     if out.exists() and not out.is_dir():
         raise MhdscramError(f"output folder {out} is an existing file")
@@ -56,25 +76,40 @@ def output_folder(path, default) -> Path:
         out.mkdir(parents=True, exist_ok=True)
         with tempfile.TemporaryFile(dir=out):
             pass
+        if command is not None:
+            output.claim(out, command, name, force)
     except OSError as error:
         raise MhdscramError(f"cannot write to the output folder {out}: "
                             f"{error.strerror or error}") from None
     return out
 
 
-def write_result(result, out: Path) -> list:
+def result_data(result, config: EngineConfig) -> dict:
+    """result.json's data: the solve (``DesignResult.to_dict``), ``physics`` (every physics
+    option, :func:`~mhdscram.analysis.physics_options`) and the designs without the inputs
+    the models ignore."""
+    data = result.to_dict()
+    data["physics"] = physics_options(config)
+    ignored = ignored_inputs(config)
+    for design in [data.get("design")] + [p["design"] for p in data["points"]]:
+        for name in ignored if design is not None else ():
+            design.pop(name, None)
+    return data
+
+
+def write_result(result, out: Path, config: EngineConfig | None = None) -> list:
     """``result.json``, ``points.csv`` (one row per operating point) and a profile figure
-    per point (``profile.png``, or ``profile_M8.png`` ... for a schedule). If the folder
-    cannot be written any more, the result goes to a temporary file, and failing that to
-    stdout: a solve is never lost. Returns the files written."""
+    per point (``profile.png``, or ``profile_M8.png`` ... for a schedule), each written
+    whole (a temporary file renamed). If the folder cannot be written any more, the result
+    goes to a temporary file, and failing that to stdout: a solve is never lost. Returns
+    the files written."""
     from .plots import profile_figure, save
 
-    data = json.dumps(result.to_dict(), indent=2)
+    config = EngineConfig() if config is None else config
+    data = output.json_text(result_data(result, config))
     try:
-        written = [out / "result.json"]
-        written[0].write_text(data)
-        written.append(out / "points.csv")
-        written[-1].write_text(_points_csv(result))
+        written = [output.write_text(out / "result.json", data)]
+        written.append(output.write_text(out / "points.csv", _points_csv(result, config)))
         for p in result.points:
             if p.engine is not None:
                 name = "profile.png" if len(result.points) == 1 else f"profile_M{p.mach:g}.png"
@@ -95,17 +130,23 @@ def write_result(result, out: Path) -> list:
             return []
 
 
-def _points_csv(result) -> str:
-    names = list(result.designs[0])
+def _points_csv(result, config: EngineConfig) -> str:
+    """One row per operating point: the design (without the inputs the models ignore),
+    the objective, the engine's Isp, thrust and power, and every physics option."""
+    ignored = ignored_inputs(config)
+    names = [n for n in result.designs[0] if n not in ignored]
+    physics = physics_options(config)
     lines = [",".join(["mach", "weight", *names, "objective", "objective_exact", "isp",
-                       "thrust", "electric_power", "exact_error"])]
+                       "thrust", "electric_power", "exact_error", *physics])]
     for p in result.points:
         e = p.engine
         cells = [p.mach, p.weight, *[p.design[n] for n in names], p.objective,
                  p.objective_exact, e.isp if e else None, e.thrust if e else None,
                  e.electric_power if e else None]
-        lines.append(",".join("" if c is None else repr(float(c)) for c in cells)
-                     + "," + json.dumps(p.exact_error or ""))
+        lines.append(",".join("" if c is None else output.csv_number(c) for c in cells)
+                     + "," + json.dumps(p.exact_error or "") + "," + ",".join(
+                         output.csv_number(v) if isinstance(v, float) else str(v)
+                         for v in physics.values()))
     return "\n".join(lines) + "\n"
 
 
@@ -155,7 +196,7 @@ def cmd_inlet(args) -> int:
         "air_mass_flow": float(result.mass_flow), "inlet_force": float(result.force),
     }
     if args.json:
-        print(json.dumps({"summary": summary, "stations": stations}, indent=2))
+        print(output.json_text({"summary": summary, "stations": stations}))
         return 0
     print(f"Two-shock inlet at M0 = {args.mach:g}, {args.gas} gas, "
           f"altitude {summary['altitude']:.0f} m (q0 = 1 atm)")
@@ -168,15 +209,81 @@ def cmd_inlet(args) -> int:
 
 
 def cmd_evaluate(args) -> int:
-    """Evaluate the whole engine for one design (thesis model)."""
-    config = EngineConfig(enthalpy=args.enthalpy.replace("-", "_"))
-    result = evaluate(args.mach, **{name: getattr(args, name) for name in INPUTS},
-                      mhd=not args.no_mhd, choke_rule=not args.no_choke_rule, config=config)
+    """Evaluate the whole engine for one design, in any physics: the flags' design at
+    --mach, or a design file's initial design (its optimum with --design RESULT_JSON) at
+    its Mach number(s)."""
+    results = [evaluate(mach, **design, mhd=not args.no_mhd, choke_rule=not args.no_choke_rule,
+                        config=config) for mach, design, config in _evaluations(args)]
     if args.json:
-        print(json.dumps(result.to_dict(), indent=2))
+        data = [r.to_dict() for r in results]
+        print(output.json_text(data[0] if len(data) == 1 else data))
     else:
-        print(engine_summary(result))
+        print("\n\n".join(engine_summary(r) for r in results))
     return 0
+
+
+PHYSICS_FLAGS = ("enthalpy", "chemistry", "conductivity_model", "electrodes", "seed")
+"""The physics options ``evaluate`` takes as flags (their choices from the registries)."""
+
+
+def _evaluations(args) -> list:
+    """(mach, design, config) of each evaluation: the file's physics, start or a result's
+    optimum (one per operating point), then every flag given."""
+    flags = {k: getattr(args, k).replace("-", "_") for k in PHYSICS_FLAGS
+             if getattr(args, k) is not None}
+    given = {k: getattr(args, k) for k in INPUTS if getattr(args, k) is not None}
+    if args.file is None:
+        if args.design is not None or args.set:
+            raise InputError("--design" if args.design else "--set",
+                             "needs the design FILE (mhdscram evaluate FILE ...)")
+        if args.mach is None:
+            raise InputError("--mach", "is required without a design FILE")
+        return [(args.mach, {**BASE_CASE, **given}, EngineConfig(**flags))]
+    from .design.problem import MultiPointProblem, load
+
+    problem = load(args.file, args.set)
+    points = ([problem.point_problem(i) for i in range(len(problem.machs))]
+              if isinstance(problem, MultiPointProblem) else [problem])
+    if args.mach is not None:
+        if len(points) > 1:
+            raise InputError("--mach", f"{args.file} is a schedule; its Mach numbers are "
+                             "evaluated, each at its own design")
+        points = [replace(points[0], mach=args.mach)]
+    optima = _optima(args.design, problem.name) if args.design else None
+    cases = []
+    for point in points:
+        design = {**point.fixed_design(), **{v.name: float(v.initial)
+                                             for v in point.design_variables}}
+        if optima is not None:
+            design.update(_optimum_at(optima, point.mach, args.design))
+        config = EngineConfig(**{"enthalpy": point.enthalpy, **point.physics, **flags})
+        cases.append((point.mach, {**design, **given}, config))
+    return cases
+
+
+def _optima(path, name: str) -> list:
+    """The points (mach, design) of a result.json written for the problem ``name``."""
+    try:
+        data = json.loads(Path(path).read_text(encoding="utf-8"))
+        points = [(float(p["mach"]), p["design"]) for p in data["points"]]
+        problem = data["problem"]
+    except OSError as error:
+        raise InputError("--design", f"cannot read {path}: {error.strerror}") from None
+    except (ValueError, KeyError, TypeError):
+        raise InputError("--design", f"{path} is not a result.json of mhdscram optimise") \
+            from None
+    if problem != name:
+        raise InputError("--design", f"{path} is the result of problem {problem!r}, not of "
+                         f"{name!r}")
+    return points
+
+
+def _optimum_at(optima: list, mach: float, path) -> dict:
+    """The optimum's design inputs at flight Mach ``mach``."""
+    for at, design in optima:
+        if math.isclose(at, mach, rel_tol=1e-12):
+            return {k: float(v) for k, v in design.items() if k in INPUTS}
+    raise InputError("--design", f"{path} has no optimum at M{mach:g}")
 
 
 def cmd_validate(args) -> int:
@@ -188,11 +295,23 @@ def cmd_validate(args) -> int:
     if unknown:
         raise MhdscramError(f"unknown table {unknown[0]!r}; choose from {', '.join(TABLES)}")
     tables = [TABLES[n]() for n in names]
-    print(validation_report(tables))
     failed = [t.name for t in tables if not t.ok]
+    if args.json:
+        print(output.json_text([_table_data(t) for t in tables]))
+        return 1 if failed else 0
+    print(validation_report(tables))
     print(f"\n{len(tables) - len(failed)} passed, {len(failed)} failed"
           + (f": tables {', '.join(failed)}" if failed else ""))
     return 1 if failed else 0
+
+
+def _table_data(t) -> dict:
+    """A validation table as data: each cell's thesis value, ours, error and allowance."""
+    return {"name": t.name, "title": t.title, "note": t.note, "ok": t.ok, "rows": [
+        {"label": r.label, "ok": r.ok, "cells": [
+            {"column": c.column, "thesis": c.thesis, "ours": c.ours, "error": c.error,
+             "allowed": c.allowed, "absolute": c.absolute, "ok": c.ok} for c in r.cells]}
+        for r in t.rows]}
 
 
 BUILTIN_PROBLEM = "thesis_base_case.yaml"
@@ -239,15 +358,18 @@ def cmd_optimise(args) -> int:
     from .report import design_summary
 
     problem = _problem(args)
-    out = output_folder(args.output, Path("results") / problem.name)
+    out = output_folder(args.output, Path("results") / problem.name, "optimise", problem.name,
+                        args.force)
+    _on_interrupt(lambda: f"interrupted; nothing was written, {out} keeps its earlier files")
     several = isinstance(problem, MultiPointProblem)
     machs = problem.machs if several else (problem.mach,)
     print(f"optimising {problem.name} at M {', '.join(f'{m:g}' for m in machs)} (the first "
           f"solve of a problem builds its derivatives, about {10 * len(machs) + 10} s)...",
           flush=True)
     result = optimise_multipoint(problem) if several else optimise(problem)
-    written = write_result(result, out)
-    print(design_summary(result))
+    config = problem.config()
+    written = write_result(result, out, config)
+    print(design_summary(result, physics_options(config)))
     if written:
         print("\nwrote " + ", ".join(str(w) for w in written))
     return solve_exit_code(result, args.command)
@@ -260,13 +382,25 @@ def cmd_sweep(args) -> int:
     sweep = load_sweep(args.file)
     if args.jobs < 1:
         raise MhdscramError(f"--jobs must be at least 1, got {args.jobs}")
-    out = output_folder(args.output, Path("results") / sweep.name)
+    if args.scheduler is not None and not SCHEDULER.fullmatch(args.scheduler):
+        raise InputError("--scheduler", f"{args.scheduler!r} is not a scheduler address "
+                         "such as tcp://HOST:PORT")
+    out = output_folder(args.output, Path("results") / sweep.name, "sweep", sweep.name,
+                        args.force)
+
+    def interrupted() -> str:
+        done = finished_points(out)
+        if not done:
+            return "interrupted before any point was finished"
+        return (f"interrupted with {done} finished point(s) kept in {out / JOURNAL}; run the "
+                "same command again to resume")
+
+    _on_interrupt(interrupted)
     try:
         result = run_sweep(sweep, out, jobs=args.jobs, scheduler=args.scheduler,
                            progress=sys.stderr.isatty())
     except KeyboardInterrupt:
-        print(f"mhdscram sweep: interrupted with {finished_points(out)} finished point(s) kept "
-              f"in {out / JOURNAL}; run the same command again to resume", file=sys.stderr)
+        print(f"mhdscram sweep: {interrupted()}", file=sys.stderr)
         return 130
     except OSError as error:
         print(f"mhdscram sweep: cannot write to {out} ({error.strerror or error}); the points "
@@ -289,24 +423,33 @@ def cmd_figures(args) -> int:
     from .studies.figures import main_figures
     from .studies.real_physics import main_real_physics
 
+    if args.jobs < 1:
+        raise InputError("--jobs", f"must be at least 1, got {args.jobs}")
+    name = "real-physics" if args.real_physics else "thesis-figures"
+    out = output_folder(args.output, Path("results") / name, "figures", name, args.force)
+    _on_interrupt(lambda: f"interrupted; {out} keeps every file finished before (run again "
+                          "to resume the sweeps)")
     if args.real_physics:
-        return main_real_physics(output_folder(args.output, Path("results") / "real-physics"))
-    return main_figures(output_folder(args.output, Path("results") / "thesis-figures"),
-                        args.jobs)
+        return main_real_physics(out)
+    return main_figures(out, args.jobs)
 
 
 def cmd_front(args) -> int:
     """Trade-off front of Isp against delivered electric power at one Mach number."""
     from .studies.front import front_problem, trade_off_front
 
+    if args.points < 2:
+        raise InputError("--points", f"must be at least 2, got {args.points}")
     problem = front_problem(args.mach)
-    out = output_folder(args.output, Path("results") / f"front-m{args.mach:g}")
+    out = output_folder(args.output, Path("results") / f"front-m{args.mach:g}", "front",
+                        problem.name, args.force)
+    _on_interrupt(lambda: f"interrupted; nothing was written, {out} keeps its earlier files")
     print(f"tracing the Isp / electric power front at M{args.mach:g} ({args.points} points; "
           "the first solve builds the derivatives, about 20 s)...", flush=True)
     result = trade_off_front(problem, args.points)
     result.write_csv(out / "front.csv")
     result.plot(out / "front.png")
-    (out / "front.json").write_text(json.dumps(result.to_dict(), indent=2))
+    output.write_text(out / "front.json", output.json_text(result.to_dict()))
     print(f"{'eps [MW]':>10} {'P [MW]':>10} {'Isp [s]':>10} " + " ".join(
         f"{n:>20}" for n in result.variables) + "  solved")
     for p in result.points:
@@ -344,7 +487,7 @@ def cmd_gas(args) -> int:
         "electron_density": float(p.electron_density),
     }
     if args.json:
-        print(json.dumps(result, indent=2))
+        print(output.json_text(result))
         return 0
     seed = f"{100 * y:g} % {args.seed} by mass" if args.seed else "no seed"
     print(f"Hydrogen-air products, equivalence ratio {args.equivalence_ratio:g}, {seed}, "
@@ -372,9 +515,24 @@ def cmd_cache(args) -> int:
     return 0
 
 
+def first_sentence(doc: str) -> str:
+    """The first sentence of a docstring, whatever its line breaks (a command's help line)."""
+    text = " ".join(doc.split())
+    end = re.search(r"[.;:](\s|$)", text)
+    return text[:end.start()] if end else text
+
+
 def _command(sub, name, fn, **kwargs):
-    return sub.add_parser(name, help=fn.__doc__.splitlines()[0], description=fn.__doc__,
-                          epilog=EXIT_CODES, **kwargs)
+    p = sub.add_parser(name, help=first_sentence(fn.__doc__), description=fn.__doc__,
+                       epilog=EXIT_CODES, **kwargs)
+    p.set_defaults(parser=p)
+    return p
+
+
+def _force(p) -> None:
+    p.add_argument("--force", action="store_true",
+                   help="write into the output folder even if it holds another problem's or "
+                        "another command's results")
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -394,16 +552,29 @@ def _parser() -> argparse.ArgumentParser:
     p.set_defaults(run=cmd_inlet)
 
     p = _command(sub, "evaluate", cmd_evaluate)
-    p.add_argument("--mach", type=float, required=True, help=mach_help)
+    p.add_argument("file", nargs="?", default=None,
+                   help="YAML design problem: evaluate its physics at its initial design "
+                        "(its Mach number, or each of a schedule)")
+    p.add_argument("--design", metavar="RESULT_JSON",
+                   help="with FILE: evaluate at the optimum of this result.json instead")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="with FILE: override a value, e.g. --set fixed.conductivity=200")
+    p.add_argument("--mach", type=float, help=mach_help + "; required without FILE")
     for name, i in INPUTS.items():
-        p.add_argument(i.flag, dest=name, type=float, default=BASE_CASE[name],
-                       help=f"{i.meaning} [{i.unit}], {i.range_text()} (default {i.base:g})")
+        p.add_argument(i.flag, dest=name, type=float, default=None,
+                       help=f"{i.meaning} [{i.unit}], {i.range_text()} (default: the file's, "
+                            f"else {i.base:g})")
     p.add_argument("--no-mhd", action="store_true", help="switch the generator's field off")
     p.add_argument("--no-choke-rule", action="store_true",
                    help="march the geometry as given (no 0.2 deg choke bumps)")
     p.add_argument("--enthalpy", type=_dashed, choices=("thesis", "thermally-perfect"),
-                   default="thesis",
-                   help="h = Cp(T) T as in the thesis (default) or h = integral Cp dT")
+                   help="h = Cp(T) T as in the thesis (the default) or h = integral Cp dT")
+    for slot, models in MODEL_SLOTS.items():
+        p.add_argument("--" + _dashed(slot), type=_dashed, choices=[_dashed(m) for m in models],
+                       help=f"the {slot.removesuffix('_model').replace('_', ' ')} model (default: the file's, else "
+                            f"{_dashed(next(iter(models)))}, the thesis')")
+    p.add_argument("--seed", choices=SEEDS, help="seed element of the seeded plasma (default: "
+                                                 "the file's, else K)")
     p.add_argument("--json", action="store_true", help="print JSON instead of tables")
     p.set_defaults(run=cmd_evaluate)
 
@@ -418,6 +589,7 @@ def _parser() -> argparse.ArgumentParser:
                        help="override a value, e.g. --set flight.mach=10 (repeatable)")
         if name != "check":
             p.add_argument("-o", "--output", help="output folder (default results/NAME)")
+            _force(p)
         p.set_defaults(run=fn)
 
     p = _command(sub, "sweep", cmd_sweep)
@@ -426,6 +598,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--jobs", type=int, default=1, help="local worker processes, >= 1 (default 1)")
     p.add_argument("--scheduler", help="Dask scheduler address tcp://HOST:PORT "
                                        "(pip install mhdscram[distributed])")
+    _force(p)
     p.set_defaults(run=cmd_sweep)
 
     p = _command(sub, "figures", cmd_figures)
@@ -436,6 +609,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--real-physics", action="store_true",
                    help="instead: the real-physics study of docs/real-physics.md (tables and "
                         "fronts at M8, M12, M16; default folder results/real-physics)")
+    _force(p)
     p.set_defaults(run=cmd_figures)
 
     p = _command(sub, "front", cmd_front)
@@ -443,6 +617,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("-n", "--points", type=int, default=9,
                    help="points on the front, >= 2 (default 9)")
     p.add_argument("-o", "--output", help="output folder (default results/front-mM)")
+    _force(p)
     p.set_defaults(run=cmd_front)
 
     p = _command(sub, "gas", cmd_gas)
@@ -468,23 +643,127 @@ def _parser() -> argparse.ArgumentParser:
 
     p = _command(sub, "validate", cmd_validate)
     p.add_argument("--table", help="one table: 4.3 ... 4.13, or 5 (headline results)")
+    p.add_argument("--json", action="store_true", help="print JSON instead of text")
     p.set_defaults(run=cmd_validate)
     return parser
 
 
+_NOTE: list = []
+"""What the interrupt line says for the running command (set by :func:`_on_interrupt`)."""
+SIGNALS = {signal.SIGINT: "interrupted", signal.SIGTERM: "terminated"}
+
+
+def _on_interrupt(note) -> None:
+    """Say ``note()`` (instead of a plain "interrupted") if this command is interrupted."""
+    _NOTE[:] = [note]
+
+
+def _descendants(pid: int) -> list:
+    """Every process below ``pid`` (Linux /proc; elsewhere the multiprocessing children)."""
+    found = []
+    try:
+        for task in Path(f"/proc/{pid}/task").iterdir():
+            for child in (task / "children").read_text().split():
+                found += [int(child)] + _descendants(int(child))
+    except OSError:
+        import multiprocessing
+
+        found = [c.pid for c in multiprocessing.active_children()] if pid == os.getpid() else []
+    return found
+
+
+def _alive(pid: int) -> bool:
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()[0]
+        return state not in ("Z", "X")
+    except (OSError, IndexError):
+        return False
+
+
+STOP_WAIT = 2.0
+"""Seconds the child processes get to end on SIGINT (a cache build removes its compile
+files) before they are killed."""
+
+
+def _stop_children() -> None:
+    """Interrupt every descendant process, then kill those still running after STOP_WAIT."""
+    children = _descendants(os.getpid())
+    for pid in children:
+        try:
+            os.kill(pid, signal.SIGINT)
+        except OSError:
+            pass
+    deadline = time.monotonic() + STOP_WAIT
+    while time.monotonic() < deadline:
+        for pid in children:
+            try:
+                os.waitpid(pid, os.WNOHANG)
+            except OSError:
+                pass  # not a direct child: its own parent reaps it
+        if not any(_alive(pid) for pid in children):
+            return
+        time.sleep(0.02)
+    for pid in children:
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except OSError:
+            pass
+
+
+def _watch_signals(command: str) -> None:
+    """Take SIGINT and SIGTERM at once, wherever the main thread is (see the module
+    docstring): exit 130 (143) with one line, no half-written file, no child left."""
+    read, write = os.pipe()
+    os.set_blocking(write, False)
+    signal.set_wakeup_fd(write, warn_on_full_buffer=False)
+    for number in SIGNALS:
+        signal.signal(number, lambda *_: None)  # the watcher acts, the main thread goes on
+
+    def watch():
+        while True:
+            number = os.read(read, 1)[0]
+            if number in SIGNALS:
+                break
+        output.abandon()
+        _stop_children()
+        line = _NOTE[0]() if _NOTE else SIGNALS[number]
+        os.write(2, f"\nmhdscram {command}: {line}\n".encode())
+        os._exit(128 + number)
+
+    threading.Thread(target=watch, name="mhdscram-signals", daemon=True).start()
+
+
 def main(argv=None) -> int:
-    """Run the command line; returns the process exit code."""
+    """Run the command line; returns the process exit code. Called without ``argv`` (as
+    the program) it also takes over SIGINT and SIGTERM (:func:`_watch_signals`)."""
     from .design.problem import ProblemError
 
-    args = _parser().parse_args(argv)
+    parser = _parser()
+    args, extra = parser.parse_known_args(argv)
+    if extra:
+        getattr(args, "parser", parser).error(f"unrecognized arguments: {' '.join(extra)}")
+    if argv is None and threading.current_thread() is threading.main_thread():
+        _watch_signals(args.command)
     try:
-        return args.run(args)
+        code = args.run(args)
+        sys.stdout.flush()
+        return code
     except ProblemError as error:  # one line per problem, each starting file:line:
         print("\n".join(error.lines()), file=sys.stderr)
         return 1
     except MhdscramError as error:
         print(f"mhdscram {args.command}: error: {error}", file=sys.stderr)
         return 1
+    except KeyboardInterrupt:
+        print(f"mhdscram {args.command}: {_NOTE[0]() if _NOTE else 'interrupted'}",
+              file=sys.stderr)
+        return 130
+    except BrokenPipeError:  # the reader (| head) has gone: no traceback, no more output
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
+    finally:
+        _NOTE.clear()
+        output.release()
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -84,6 +84,13 @@ the time of the default 6 for files about 5 % larger."""
 
 
 def save(fig, path) -> None:
-    """Write ``fig`` to ``path`` at 120 dpi and close it."""
-    fig.savefig(path, dpi=120, pil_kwargs={"compress_level": PNG_COMPRESSION})
-    plt.close(fig)
+    """Write ``fig`` to ``path`` (PNG) at 120 dpi, whole (a temporary file renamed into
+    place: :func:`mhdscram.output.temporary`), and close it."""
+    from .output import temporary
+
+    try:
+        with temporary(path) as spare:
+            fig.savefig(spare, format="png", dpi=120,
+                        pil_kwargs={"compress_level": PNG_COMPRESSION})
+    finally:
+        plt.close(fig)

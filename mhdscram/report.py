@@ -78,13 +78,25 @@ FIGURES_OF_MERIT = (
 )
 
 
+def physics_line(physics: dict) -> str:
+    """``physics: enthalpy thesis, chemistry frozen, ...``: every physics option."""
+    return "physics: " + ", ".join(f"{k} {number(v) if isinstance(v, float) else v}"
+                                   for k, v in physics.items())
+
+
 def engine_summary(result) -> str:
-    """Station table, figures of merit and forces of an EngineResult."""
+    """Design, physics options, station table, figures of merit and forces of an
+    EngineResult (a design input the models ignore is not shown)."""
+    data = result.to_dict()
+    sigma = (f"sigma = {result.conductivity:g} S/m" if "conductivity" in data
+             else "sigma from the seeded plasma")
     head = (f"Engine at M0 = {result.mach:g}: B = {result.magnetic_field:g} T, "
-            f"eta = {result.load_factor:g}, sigma = {result.conductivity:g} S/m, "
+            f"eta = {result.load_factor:g}, {sigma}, "
             f"theta_M = {result.generator_angle_deg:g} deg, "
-            f"theta_B = {result.combustor_angle_deg:g} deg"
-            + ("" if result.mhd else " (MHD off)"))
+            f"theta_B = {result.combustor_angle_deg:g} deg, "
+            f"L_B = {result.combustor_length:g} m, L_M = {result.generator_length:g} m, "
+            f"seed {result.seed_mass_fraction:g} kg/kg"
+            + ("" if result.mhd else " (MHD off)") + "\n" + physics_line(data["physics"]))
     stations = table(result.stations.items(), STATION_COLUMNS)
     merit = table(((label, {"v": getattr(result, key), "s": source})
                    for key, label, source in FIGURES_OF_MERIT),
@@ -113,10 +125,11 @@ def validation_report(tables) -> str:
     return "\n\n".join(blocks)
 
 
-def design_summary(result) -> str:
+def design_summary(result, physics: dict | None = None) -> str:
     """Design, objective, constraints, the exact-model re-check and the engine's own Isp and
-    thrust at every point of a solve (one point or a schedule); a plain warning when the
-    engine's net thrust is negative and when a constraint is violated."""
+    thrust at every point of a solve (one point or a schedule), and the ``physics``
+    options given; a plain warning when the engine's net thrust is negative and when a
+    constraint is violated."""
     several = len(result.points) > 1
     how = "weighted mean" if result.aggregate == "mean" else "worst point"
     over = (f" ({how} over M {', '.join(f'{m:g}' for m in result.machs)})" if several else "")
@@ -143,7 +156,8 @@ def design_summary(result) -> str:
         (("w", "weight", "{:g}"), ("f", f"{result.objective_name}{unit} smooth", "{:.6g}"),
          ("fe", "exact", "{:.6g}"), ("isp", "engine Isp [s]", "{:.6g}"),
          ("thrust", "thrust [N]", "{:.6g}"), ("power", "delivered [MW]", "{:.6g}")), "point")
-    lines = [head, "", variables, "", constraints, "", points, "",
+    lines = [head] + ([physics_line(physics)] if physics else []) + [
+             "", variables, "", constraints, "", points, "",
              f"objective{unit} (smooth model): {number(result.objective)}",
              f"objective{unit} (exact model): {number(result.objective_exact)}",
              "active: " + (", ".join(result.active) or "none (interior optimum)")]

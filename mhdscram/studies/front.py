@@ -26,6 +26,7 @@ import numpy as np
 from ..analysis import evaluate
 from ..design.core import solve, solve_sweep
 from ..design.problem import Bound, DesignVariable, Problem
+from ..output import temporary
 from ..registry import BASE_CASE
 
 ISP = "isp"
@@ -109,9 +110,10 @@ class FrontResult:
 
     def write_csv(self, path) -> None:
         """One row per front point: epsilon, exact and smooth figures, design, IPOPT's
-        success and status, and the exact model's verdict (feasible, what is violated)."""
+        success and status, and the exact model's verdict (feasible, what is violated);
+        written whole (a temporary file renamed into place)."""
         names = list(self.variables) or sorted(self.points[0].design) if self.points else []
-        with open(path, "w", newline="") as handle:
+        with temporary(path) as spare, open(spare, "w", newline="") as handle:
             writer = csv.writer(handle)
             writer.writerow(["epsilon_W", "isp_s", "electric_power_W", "isp_smooth_s",
                              "electric_power_smooth_W", *names, "success", "status",

@@ -24,13 +24,13 @@ figures --real-physics``).
 
 from __future__ import annotations
 
-import json
 import time
 from dataclasses import replace
 from pathlib import Path
 
 from ..analysis import evaluate
 from ..config import EngineConfig
+from ..output import json_text, write_text
 from .front import draw_front, front_problem, trade_off_front
 
 MACHS = (8.0, 12.0, 16.0)
@@ -253,14 +253,15 @@ def write_study(output_dir, machs=MACHS, front_machs=MACHS,
     """Tables (tables.md, tables.json) and their figure; per Mach number of ``front_machs``
     one front plot (front_mM.png, both models) with each model's front_mM_MODEL.csv and
     .json; and with fronts, all of them side by side (fronts.png) and their summary
-    (fronts.md, fronts.json), in ``output_dir``. Returns the files written."""
+    (fronts.md, fronts.json), in ``output_dir``, each written whole (a temporary file
+    renamed into place). Returns the files written."""
     out = Path(output_dir)
     out.mkdir(parents=True, exist_ok=True)
     tables = (no_mhd_table(machs), conductivity_table(machs), wiring_table(machs))
     written = [out / "tables.md", out / "tables.json", out / "tables.png"]
-    written[0].write_text(markdown(*tables), encoding="utf-8")
-    written[1].write_text(json.dumps(dict(zip(("no_mhd", "conductivity", "wiring"), tables)),
-                                     indent=1), encoding="utf-8")
+    write_text(written[0], markdown(*tables))
+    write_text(written[1], json_text(dict(zip(("no_mhd", "conductivity", "wiring"), tables)),
+                                     indent=1))
     tables_figure(*tables, path=written[2])
     pairs = {}
     for m in front_machs:
@@ -268,7 +269,7 @@ def write_study(output_dir, machs=MACHS, front_machs=MACHS,
         for name, front in pair.items():
             csv_path, json_path = (out / f"front_m{m:g}_{name}.{ext}" for ext in ("csv", "json"))
             front.write_csv(csv_path)
-            json_path.write_text(json.dumps(front.to_dict(), indent=1), encoding="utf-8")
+            write_text(json_path, json_text(front.to_dict(), indent=1))
             written += [csv_path, json_path]
         written.append(out / f"front_m{m:g}.png")
         front_figure(pair, written[-1])
@@ -276,8 +277,8 @@ def write_study(output_dir, machs=MACHS, front_machs=MACHS,
         rows = front_table(pairs)
         written += [out / "fronts.png", out / "fronts.md", out / "fronts.json"]
         summary_figure(pairs, written[-3])
-        written[-2].write_text(front_markdown(rows), encoding="utf-8")
-        written[-1].write_text(json.dumps(rows, indent=1), encoding="utf-8")
+        write_text(written[-2], front_markdown(rows))
+        write_text(written[-1], json_text(rows, indent=1))
     return written
 
 

@@ -51,8 +51,9 @@ from ..analysis import SCALARS, evaluate
 from ..config import EngineConfig
 from ..design.core import solve_sweep
 from ..design.problem import (Problem, ProblemError, from_data, header_issues, line_for,
-                              load_problem, parse, read_text, set_data)
+                              load_problem, name_issue, parse, read_text, set_data)
 from ..errors import MhdscramError
+from ..output import csv_number, json_text, write_text
 from ..registry import BASE_CASE, DESIGN
 
 SCHEMA_VERSION = 1
@@ -75,6 +76,12 @@ def _evaluate_defaults() -> dict:
     return {**BASE_CASE, **{name: signature.parameters[name].default for name in FLAG_INPUTS},
             "enthalpy": EngineConfig().enthalpy}
 
+
+MAX_POINTS = 100_000
+"""Most points a sweep may have (about 15 minutes of thesis-model evaluations on one core;
+a grid's size is counted from its parameters' lengths, before any point is formed)."""
+SCHEDULER_TIMEOUT = 10.0
+"""Seconds to wait for a Dask scheduler to answer before the sweep says it is unreachable."""
 
 DEFAULT_CHUNK = 8
 """Points per warm-start chain of a paired optimisation sweep (a grid's chain is a line)."""
@@ -112,8 +119,9 @@ def expand_values(spec, path: str = "parameters") -> tuple[list, list]:
                 issues.append((f"{path}.{key}", f"must be a number, got {spec[key]!r}"))
         num = spec.get("num")
         if "num" in spec and not (isinstance(num, (int, np.integer)) and not isinstance(num, bool)
-                                  and num >= 1):
-            issues.append((f"{path}.num", f"must be a positive integer, got {num!r}"))
+                                  and 1 <= num <= MAX_POINTS):
+            issues.append((f"{path}.num", f"must be an integer from 1 to {MAX_POINTS} (the "
+                                          f"sweep-size cap), got {num!r}"))
         if issues:
             return [], issues
         values = np.linspace(float(spec["start"]), float(spec["stop"]), int(num))
@@ -174,16 +182,24 @@ class Sweep:
     # --- points ---
     @property
     def size(self) -> int:
-        return len(self.points())
+        """How many points (counted, not formed: a grid's the product of its lengths)."""
+        lengths = [len(v) for v in self.parameters.values()]
+        if not lengths:
+            return 0
+        return min(lengths) if self.combine == "paired" else math.prod(lengths)
 
-    def points(self) -> list[dict]:
-        """The swept inputs of every point, in order (name -> value)."""
+    def iter_points(self):
+        """The swept inputs of every point, in order (name -> value), one at a time."""
         names = list(self.parameters)
         if self.combine == "paired":
             combos = zip(*(self.parameters[n] for n in names))
         else:
             combos = itertools.product(*(self.parameters[n] for n in names))
-        return [dict(zip(names, combo)) for combo in combos]
+        return (dict(zip(names, combo)) for combo in combos)
+
+    def points(self) -> list[dict]:
+        """The swept inputs of every point, in order (name -> value)."""
+        return list(self.iter_points())
 
     def chains(self) -> list[list[int]]:
         """Warm-start chains of point indices (independent of how the points are run)."""
@@ -245,8 +261,9 @@ def point_problem(data: dict, point: dict, source: str = "<sweep>") -> Problem:
 def _check_sweep(s: Sweep) -> list:
     """Semantic checks of a sweep: (path, message)."""
     issues = []
-    if not isinstance(s.name, str) or not s.name:
-        issues.append(("name", "must be a non-empty string"))
+    reason = name_issue(s.name)
+    if reason is not None:
+        issues.append(("name", reason))
     if s.mode not in MODES:
         issues.append(("mode", f"must be one of {', '.join(MODES)}, got {s.mode!r}"))
     if s.combine not in COMBINE:
@@ -260,6 +277,10 @@ def _check_sweep(s: Sweep) -> list:
         return issues + [("parameters", "must be a mapping of names to values")]
     if not s.parameters:
         issues.append(("parameters", "at least one parameter is needed"))
+    elif s.size > MAX_POINTS:
+        issues.append(("parameters", f"make {s.size:,} points; a sweep may have at most "
+                                     f"{MAX_POINTS:,} (split it into several sweeps)"))
+        return issues
     if s.combine == "paired" and s.parameters:
         lengths = {n: len(v) for n, v in s.parameters.items()}
         first = next(iter(lengths))
@@ -331,7 +352,7 @@ def _check_optimise(s: Sweep) -> list:
                     issues.append((f"parameters.{name}[{i}]", f"{where}{message}"))
     if issues:
         return issues
-    for index, point in enumerate(s.points()):
+    for index, point in enumerate(s.iter_points()):
         try:
             point_problem(data, point, "base")
         except ProblemError as error:
@@ -660,7 +681,11 @@ def _dask_client(scheduler):
                             "scheduler: pip install mhdscram[distributed]") from None
     if hasattr(scheduler, "submit"):
         return distributed, scheduler, False
-    return distributed, distributed.Client(scheduler), True
+    try:
+        return distributed, distributed.Client(scheduler, timeout=SCHEDULER_TIMEOUT), True
+    except (OSError, ValueError, TypeError) as error:
+        raise MhdscramError(f"cannot reach the Dask scheduler at {scheduler}: "
+                            f"{str(error).strip() or type(error).__name__}") from None
 
 
 def run_sweep(sweep: Sweep, output_dir, *, jobs: int = 1, scheduler=None, progress: bool = True,
@@ -782,7 +807,7 @@ def _csv_text(value) -> str:
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, float):
-        return repr(value)
+        return csv_number(value)
     return str(value)
 
 
@@ -792,7 +817,7 @@ def _write(out: Path, sweep: Sweep, columns: tuple, rows: list) -> None:
     writer.writerow(columns)
     for row in rows:
         writer.writerow([_csv_text(row.get(c)) for c in columns])
-    (out / "points.csv").write_text(buffer.getvalue())
+    write_text(out / "points.csv", buffer.getvalue())
     base = (sweep.base if sweep.mode == "evaluate"
             else sweep.base_problem().to_dict())
     data = {"schema_version": SCHEMA_VERSION, "name": sweep.name, "mode": sweep.mode,
@@ -800,7 +825,7 @@ def _write(out: Path, sweep: Sweep, columns: tuple, rows: list) -> None:
             "parameters": {k: list(v) for k, v in sweep.parameters.items()},
             "columns": list(columns),
             "points": [{c: row.get(c) for c in columns} for row in rows]}
-    (out / "points.json").write_text(json.dumps(data, indent=1) + "\n")
+    write_text(out / "points.json", json_text(data, indent=1) + "\n")
 
 
 __all__ = ["Sweep", "SweepResult", "expand_values", "finished_points", "load_sweep",
