@@ -367,6 +367,7 @@ def cmd_optimise(args) -> int:
           f"solve of a problem builds its derivatives, about {10 * len(machs) + 10} s)...",
           flush=True)
     result = optimise_multipoint(problem) if several else optimise(problem)
+    _raise_if_interrupted()
     config = problem.config()
     written = write_result(result, out, config)
     print(design_summary(result, physics_options(config)))
@@ -377,6 +378,8 @@ def cmd_optimise(args) -> int:
 
 def cmd_sweep(args) -> int:
     """Run a sweep file (evaluations or optimisations); CSV and JSON, resumable, parallel."""
+    from concurrent.futures.process import BrokenProcessPool
+
     from .studies.sweep import JOURNAL, finished_points, load_sweep, run_sweep
 
     sweep = load_sweep(args.file)
@@ -388,20 +391,23 @@ def cmd_sweep(args) -> int:
     out = output_folder(args.output, Path("results") / sweep.name, "sweep", sweep.name,
                         args.force)
 
-    def interrupted() -> str:
+    def kept() -> str:
         done = finished_points(out)
         if not done:
-            return "interrupted before any point was finished"
-        return (f"interrupted with {done} finished point(s) kept in {out / JOURNAL}; run the "
-                "same command again to resume")
+            return "no point was finished"
+        return (f"{done} finished point(s) are kept in {out / JOURNAL}; run the same command "
+                "again to resume")
 
-    _on_interrupt(interrupted)
+    _on_interrupt(lambda: f"interrupted; {kept()}")
     try:
         result = run_sweep(sweep, out, jobs=args.jobs, scheduler=args.scheduler,
                            progress=sys.stderr.isatty())
     except KeyboardInterrupt:
-        print(f"mhdscram sweep: {interrupted()}", file=sys.stderr)
+        print(f"mhdscram sweep: interrupted; {kept()}", file=sys.stderr)
         return 130
+    except BrokenProcessPool:
+        print(f"mhdscram sweep: a worker process died; {kept()}", file=sys.stderr)
+        return 1
     except OSError as error:
         print(f"mhdscram sweep: cannot write to {out} ({error.strerror or error}); the points "
               f"finished before are in {out / JOURNAL} if it is still there", file=sys.stderr)
@@ -447,6 +453,7 @@ def cmd_front(args) -> int:
     print(f"tracing the Isp / electric power front at M{args.mach:g} ({args.points} points; "
           "the first solve builds the derivatives, about 20 s)...", flush=True)
     result = trade_off_front(problem, args.points)
+    _raise_if_interrupted()
     result.write_csv(out / "front.csv")
     result.plot(out / "front.png")
     output.write_text(out / "front.json", output.json_text(result.to_dict()))
@@ -727,10 +734,29 @@ def _watch_signals(command: str) -> None:
         output.abandon()
         _stop_children()
         line = _NOTE[0]() if _NOTE else SIGNALS[number]
-        os.write(2, f"\nmhdscram {command}: {line}\n".encode())
+        fresh = "\n" if sys.stderr.isatty() else ""  # after the terminal's ^C or a progress bar
+        os.write(2, f"{fresh}mhdscram {command}: {line}\n".encode())
         os._exit(128 + number)
 
     threading.Thread(target=watch, name="mhdscram-signals", daemon=True).start()
+
+
+_SIGNALLED = threading.Event()
+"""Set by a Ctrl-C in a :func:`main` called with ``argv`` (no watcher)."""
+
+
+def _note_interrupt(number, frame):
+    """SIGINT without the watcher: remembered (CasADi turns the KeyboardInterrupt raised in
+    an IPOPT callback into IPOPT's NonIpopt_Exception_Thrown or an infeasible point), then
+    raised as usual."""
+    _SIGNALLED.set()
+    signal.default_int_handler(number, frame)
+
+
+def _raise_if_interrupted() -> None:
+    """A solve that returned after a Ctrl-C is the interrupt, whatever IPOPT's status."""
+    if _SIGNALLED.is_set():
+        raise KeyboardInterrupt
 
 
 def main(argv=None) -> int:
@@ -742,8 +768,13 @@ def main(argv=None) -> int:
     args, extra = parser.parse_known_args(argv)
     if extra:
         getattr(args, "parser", parser).error(f"unrecognized arguments: {' '.join(extra)}")
-    if argv is None and threading.current_thread() is threading.main_thread():
-        _watch_signals(args.command)
+    previous = None
+    _SIGNALLED.clear()
+    if threading.current_thread() is threading.main_thread():
+        if argv is None:
+            _watch_signals(args.command)
+        else:
+            previous = signal.signal(signal.SIGINT, _note_interrupt)
     try:
         code = args.run(args)
         sys.stdout.flush()
@@ -764,6 +795,8 @@ def main(argv=None) -> int:
     finally:
         _NOTE.clear()
         output.release()
+        if previous is not None:
+            signal.signal(signal.SIGINT, previous)
 
 
 if __name__ == "__main__":  # pragma: no cover

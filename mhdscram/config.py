@@ -144,7 +144,7 @@ class EngineConfig:
         if self.formulation not in ("exact", "smooth"):
             raise OptionError("formulation", f"formulation must be 'exact' or 'smooth', not {self.formulation!r}")
         if self.chemistry.equilibrium and self.enthalpy != "thermally_perfect":
-            raise OptionError("chemistry", "chemistry='equilibrium' needs enthalpy='thermally_perfect': its "
+            raise OptionError("enthalpy", "chemistry='equilibrium' needs enthalpy='thermally_perfect': its "
                              "energy equation carries the heats of formation (h = integral of "
                              "Cp dT plus h_f), which the thesis' h = Cp T cannot represent")
         for f in fields(self):

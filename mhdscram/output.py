@@ -144,6 +144,7 @@ def claim(folder, command: str, name: str, force: bool = False) -> Path:
     results of ``command`` for ``name``; refuse (MhdscramError) a folder holding another
     command's or another problem's results unless ``force``."""
     folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
     _lock(folder)
     owner = _owner(folder)
     if not force:
