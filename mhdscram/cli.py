@@ -17,6 +17,7 @@ line and ends the process. The folder keeps the files it had before.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import math
 import os
@@ -402,9 +403,6 @@ def cmd_sweep(args) -> int:
     try:
         result = run_sweep(sweep, out, jobs=args.jobs, scheduler=args.scheduler,
                            progress=sys.stderr.isatty())
-    except KeyboardInterrupt:
-        print(f"mhdscram sweep: interrupted; {kept()}", file=sys.stderr)
-        return 130
     except BrokenProcessPool:
         print(f"mhdscram sweep: a worker process died; {kept()}", file=sys.stderr)
         return 1
@@ -426,8 +424,8 @@ def cmd_sweep(args) -> int:
 
 def cmd_figures(args) -> int:
     """Reproduce the thesis' figures 5.1-5.14 (and a delivered-power companion set) as PNG."""
-    from .studies.figures import main_figures
-    from .studies.real_physics import main_real_physics
+    from .studies.figures import make_figures
+    from .studies.real_physics import write_study
 
     if args.jobs < 1:
         raise InputError("--jobs", f"must be at least 1, got {args.jobs}")
@@ -435,9 +433,15 @@ def cmd_figures(args) -> int:
     out = output_folder(args.output, Path("results") / name, "figures", name, args.force)
     _on_interrupt(lambda: f"interrupted; {out} keeps every file finished before (run again "
                           "to resume the sweeps)")
-    if args.real_physics:
-        return main_real_physics(out)
-    return main_figures(out, args.jobs)
+    start = time.perf_counter()
+    try:
+        files = (write_study(out) if args.real_physics
+                 else make_figures(out, jobs=args.jobs, progress=sys.stderr.isatty()))
+    except OSError as error:
+        raise MhdscramError(f"cannot write to {out} ({error.strerror or error})") from None
+    print(f"wrote {len(files)} {'files' if args.real_physics else 'figures'} to {out} in "
+          f"{time.perf_counter() - start:.1f} s")
+    return 0
 
 
 def cmd_front(args) -> int:
@@ -658,11 +662,73 @@ def _parser() -> argparse.ArgumentParser:
 _NOTE: list = []
 """What the interrupt line says for the running command (set by :func:`_on_interrupt`)."""
 SIGNALS = {signal.SIGINT: "interrupted", signal.SIGTERM: "terminated"}
+GRACE = 1.0
+"""Seconds the main thread gets, after a signal, to stop by itself (a KeyboardInterrupt:
+the sweep stops its pool, a cache build its helper) before the watcher ends the process
+(the main thread is then in C code: a compile, an IPOPT iteration, a load)."""
+STOP_WAIT = 2.0
+"""Seconds the child processes get to end on SIGINT (a cache build removes its compile
+files) before they are killed."""
 
 
 def _on_interrupt(note) -> None:
     """Say ``note()`` (instead of a plain "interrupted") if this command is interrupted."""
     _NOTE[:] = [note]
+
+
+class _Signal:
+    """The signal being handled: its number, whether its one line has been said and, in
+    the program, the real stderr kept for that line (:func:`_silence`)."""
+
+    number = signal.SIGINT
+    received = threading.Event()
+    said = threading.Lock()
+    program = False
+    stderr: int | None = None
+    silencing = threading.Lock()
+
+
+def _silence() -> None:
+    """In the program, after a signal: whatever else reaches stderr (CasADi's report of the
+    compile the signal stopped, the warnings that follow) goes to /dev/null; the one line
+    goes to the real stderr."""
+    with _Signal.silencing:
+        if not _Signal.program or _Signal.stderr is not None:
+            return
+        _Signal.stderr = os.dup(2)
+        null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(null, 2)
+        os.close(null)
+
+
+def _say_interrupted(command: str) -> bool:
+    """Print the interrupt's one line, unless it was printed already; True if printed."""
+    if not _Signal.said.acquire(blocking=False):
+        return False
+    line = f"mhdscram {command}: {_NOTE[0]() if _NOTE else SIGNALS[_Signal.number]}\n"
+    if _Signal.stderr is None:
+        print(line, end="", file=sys.stderr, flush=True)
+    else:
+        os.write(_Signal.stderr, line.encode())
+    return True
+
+
+def _on_signal(number, frame):
+    """SIGINT or SIGTERM in the main thread: no file is renamed into place any more (a
+    result IPOPT returns after the interrupt, as NonIpopt_Exception_Thrown or an
+    infeasible point, is not written), and KeyboardInterrupt is raised."""
+    _Signal.number = number
+    _Signal.received.set()
+    output.INTERRUPTED.set()
+    _silence()
+    raise KeyboardInterrupt
+
+
+def _raise_if_interrupted() -> None:
+    """A solve that returned after a signal is the interrupt, whatever IPOPT's status (CasADi
+    turns the KeyboardInterrupt raised in an IPOPT callback into a status)."""
+    if _Signal.received.is_set():
+        raise KeyboardInterrupt
 
 
 def _descendants(pid: int) -> list:
@@ -687,81 +753,70 @@ def _alive(pid: int) -> bool:
         return False
 
 
-STOP_WAIT = 2.0
-"""Seconds the child processes get to end on SIGINT (a cache build removes its compile
-files) before they are killed."""
+def _tracker(pid: int) -> bool:
+    """Whether ``pid`` is multiprocessing's resource tracker (it ends by itself, cleaning
+    up, when this process has ended)."""
+    try:
+        return b"resource_tracker" in Path(f"/proc/{pid}/cmdline").read_bytes()
+    except OSError:
+        return False
 
 
 def _stop_children() -> None:
-    """Interrupt every descendant process, then kill those still running after STOP_WAIT."""
-    children = _descendants(os.getpid())
+    """Interrupt every descendant process (but the resource tracker), then kill those still
+    running after STOP_WAIT."""
+    children = [pid for pid in _descendants(os.getpid()) if not _tracker(pid)]
     for pid in children:
-        try:
+        with contextlib.suppress(OSError):
             os.kill(pid, signal.SIGINT)
-        except OSError:
-            pass
     deadline = time.monotonic() + STOP_WAIT
     while time.monotonic() < deadline:
         for pid in children:
-            try:
+            with contextlib.suppress(OSError):  # not a direct child: its parent reaps it
                 os.waitpid(pid, os.WNOHANG)
-            except OSError:
-                pass  # not a direct child: its own parent reaps it
         if not any(_alive(pid) for pid in children):
             return
         time.sleep(0.02)
     for pid in children:
-        try:
+        with contextlib.suppress(OSError):
             os.kill(pid, signal.SIGKILL)
-        except OSError:
-            pass
 
 
 def _watch_signals(command: str) -> None:
     """Take SIGINT and SIGTERM at once, wherever the main thread is (see the module
-    docstring): exit 130 (143) with one line, no half-written file, no child left."""
+    docstring): the main thread gets a KeyboardInterrupt (:func:`_on_signal`); if the
+    process has not ended :data:`GRACE` seconds later, a watcher thread, woken by the
+    signal itself (``signal.set_wakeup_fd``), removes the temporary files, stops the child
+    processes, says the one line if the main thread has not and ends the process with
+    128 + the signal's number."""
+    _Signal.program = True
     read, write = os.pipe()
     os.set_blocking(write, False)
     signal.set_wakeup_fd(write, warn_on_full_buffer=False)
     for number in SIGNALS:
-        signal.signal(number, lambda *_: None)  # the watcher acts, the main thread goes on
+        signal.signal(number, _on_signal)
 
     def watch():
         while True:
             number = os.read(read, 1)[0]
             if number in SIGNALS:
                 break
+        _Signal.number = number
+        output.INTERRUPTED.set()
+        _silence()
+        time.sleep(GRACE)
         output.abandon()
         _stop_children()
-        line = _NOTE[0]() if _NOTE else SIGNALS[number]
-        fresh = "\n" if sys.stderr.isatty() else ""  # after the terminal's ^C or a progress bar
-        os.write(2, f"{fresh}mhdscram {command}: {line}\n".encode())
+        _say_interrupted(command)
         os._exit(128 + number)
 
     threading.Thread(target=watch, name="mhdscram-signals", daemon=True).start()
 
 
-_SIGNALLED = threading.Event()
-"""Set by a Ctrl-C in a :func:`main` called with ``argv`` (no watcher)."""
-
-
-def _note_interrupt(number, frame):
-    """SIGINT without the watcher: remembered (CasADi turns the KeyboardInterrupt raised in
-    an IPOPT callback into IPOPT's NonIpopt_Exception_Thrown or an infeasible point), then
-    raised as usual."""
-    _SIGNALLED.set()
-    signal.default_int_handler(number, frame)
-
-
-def _raise_if_interrupted() -> None:
-    """A solve that returned after a Ctrl-C is the interrupt, whatever IPOPT's status."""
-    if _SIGNALLED.is_set():
-        raise KeyboardInterrupt
-
-
 def main(argv=None) -> int:
     """Run the command line; returns the process exit code. Called without ``argv`` (as
-    the program) it also takes over SIGINT and SIGTERM (:func:`_watch_signals`)."""
+    the program) it also takes over SIGINT and SIGTERM (:func:`_watch_signals`); with
+    ``argv``, SIGINT only while it runs (:func:`_on_signal`)."""
     from .design.problem import ProblemError
 
     parser = _parser()
@@ -769,12 +824,13 @@ def main(argv=None) -> int:
     if extra:
         getattr(args, "parser", parser).error(f"unrecognized arguments: {' '.join(extra)}")
     previous = None
-    _SIGNALLED.clear()
+    _Signal.received.clear()
+    output.INTERRUPTED.clear()
     if threading.current_thread() is threading.main_thread():
         if argv is None:
             _watch_signals(args.command)
         else:
-            previous = signal.signal(signal.SIGINT, _note_interrupt)
+            previous = signal.signal(signal.SIGINT, _on_signal)
     try:
         code = args.run(args)
         sys.stdout.flush()
@@ -786,9 +842,10 @@ def main(argv=None) -> int:
         print(f"mhdscram {args.command}: error: {error}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
-        print(f"mhdscram {args.command}: {_NOTE[0]() if _NOTE else 'interrupted'}",
-              file=sys.stderr)
-        return 130
+        _say_interrupted(args.command)
+        if argv is None:  # the program: no child process outlives it
+            _stop_children()
+        return 128 + _Signal.number
     except BrokenPipeError:  # the reader (| head) has gone: no traceback, no more output
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 141
@@ -797,6 +854,9 @@ def main(argv=None) -> int:
         output.release()
         if previous is not None:
             signal.signal(signal.SIGINT, previous)
+        if argv is not None:  # the next call in this process may say its own
+            with contextlib.suppress(RuntimeError):
+                _Signal.said.release()
 
 
 if __name__ == "__main__":  # pragma: no cover

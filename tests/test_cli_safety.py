@@ -133,8 +133,9 @@ def test_ctrl_c_in_a_sweep_names_the_journal_that_holds_the_finished_points(tmp_
         time.sleep(0.05)
     process.send_signal(signal.SIGINT)
     _, err = process.communicate(timeout=30)
-    assert process.returncode == 130
-    line, = err.strip().splitlines()
+    assert process.returncode == 130, err
+    assert len(err.strip().splitlines()) == 1, err
+    line = err.strip()
     assert line.startswith("mhdscram sweep: interrupted; ") and str(journal) in line
     assert not (out / "points.csv").exists() and not list(out.glob(".*.tmp"))
 
