@@ -3,8 +3,8 @@ that are whole or absent, and standard JSON.
 
 - A folder a command writes to is *claimed*: its marker file :data:`MARKER` names the
   command and the problem (or study) whose results it holds; a folder that holds another
-  problem's or another command's results (by its marker, or, without one, by a result
-  file of :data:`RESULT_FILES`) is refused unless ``force``.
+  problem's or another command's results (by its marker, or, without one, another
+  command's result file of :data:`RESULT_FILES`) is refused unless ``force``.
 - While a command writes, it holds an exclusive ``fcntl`` lock on :data:`LOCK` in the
   folder: a second writer is refused at once (the lock goes with the process, however it
   ends).
@@ -33,9 +33,10 @@ MARKER = ".mhdscram.json"
 """The marker file of a claimed folder: ``{"command": ..., "name": ...}``."""
 LOCK = ".mhdscram.lock"
 """The lock file a writing command holds (``fcntl.flock``, exclusive)."""
-RESULT_FILES = ("result.json", "points.csv", "points.json", "points.jsonl", "front.json",
-                "tables.json", "fig5_01.png")
-"""Files whose presence, without a marker, says a folder holds some command's results."""
+RESULT_FILES = {"result.json": "optimise", "points.jsonl": "sweep", "points.json": "sweep",
+                "front.json": "front", "fig5_01.png": "figures", "tables.json": "figures"}
+"""Files that say, in a folder without a marker (written by the library, or by an earlier
+version), which command's results it holds."""
 
 INTERRUPTED = threading.Event()
 """Set when the process is being interrupted: no file is renamed into place after it."""
@@ -152,10 +153,12 @@ def claim(folder, command: str, name: str, force: bool = False) -> Path:
             raise MhdscramError(f"{folder} holds the results of `{owner[0]}` for {owner[1]!r}, "
                                 f"not of `{command}` for {name!r}; choose another folder or "
                                 "pass --force to write there anyway")
-        found = [f for f in RESULT_FILES if (folder / f).exists()]
+        found = [f for f, kind in RESULT_FILES.items()
+                 if kind != command and (folder / f).exists()]
         if owner is None and found:
-            raise MhdscramError(f"{folder} holds results ({found[0]}) of an unknown run; "
-                                "choose another folder or pass --force to write there anyway")
+            raise MhdscramError(f"{folder} holds the results of `{RESULT_FILES[found[0]]}` "
+                                f"({found[0]}), not of `{command}`; choose another folder or "
+                                "pass --force to write there anyway")
     if owner != (command, name):
         write_text(folder / MARKER, json_text({"command": command, "name": name}))
     return folder

@@ -153,9 +153,10 @@ def test_a_folder_of_another_problem_or_command_is_refused_unless_forced(tmp_pat
     assert "--force" in err[0] and time.perf_counter() - start < 5.0
     unmarked = tmp_path / "unmarked"
     unmarked.mkdir()
-    (unmarked / "points.csv").write_text("a\n")
+    (unmarked / "points.jsonl").write_text("")  # a sweep's journal, written by the library
     assert main(["front", "--mach", "12", "-o", str(unmarked)]) == 1
-    assert "holds results (points.csv) of an unknown run" in capsys.readouterr().err
+    assert "holds the results of `sweep` (points.jsonl), not of `front`" in \
+        capsys.readouterr().err
     output.claim(out, "optimise", "thesis-base-case-m12", force=True)  # --force
     output.release()
     assert json.loads((out / output.MARKER).read_text()) == {
