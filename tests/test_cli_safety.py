@@ -348,3 +348,28 @@ def test_design_result_is_importable_as_api_md_says():
     import mhdscram as ms
 
     assert ms.DesignResult is core.DesignResult and "DesignResult" in ms.__all__
+
+
+def test_an_evaluation_sweep_takes_every_physics_option(tmp_path, capsys, monkeypatch):
+    from mhdscram.analysis import evaluate
+    from mhdscram.studies import sweep as sweep_module
+
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("schema_version: 1\nname: bad\nmode: evaluate\nbase: {mach: 10}\n"
+                   "parameters:\n  electrodes: [hall, bogus]\n")
+    assert main(["sweep", str(bad), "-o", str(tmp_path / "out")]) == 1
+    assert capsys.readouterr().err.strip().splitlines() == [
+        f"{bad}:6: parameters.electrodes[1]: must be one of segmented_faraday, "
+        "continuous_faraday, hall, got 'bogus'"]
+    inputs = {**sweep_module._evaluate_defaults(), "mach": 12.0,
+              "chemistry": "equilibrium"}  # with the thesis' enthalpy: no such engine
+    row = sweep_module._evaluate_row(inputs)
+    assert row["status"] == "failed" and row["reason"].startswith("chemistry='equilibrium'")
+    thesis = evaluate(12.0)
+    monkeypatch.setattr(sweep_module, "evaluate", lambda *a, **k: thesis)  # no seeded build
+    seeded = sweep_module._evaluate_row({**inputs, "chemistry": "frozen",
+                                         "conductivity_model": "seeded",
+                                         "seed_mass_fraction": 0.01})
+    assert seeded["status"] == "ok" and seeded["conductivity"] is None and seeded["seed"] == "K"
+    constant = sweep_module._evaluate_row({**inputs, "chemistry": "frozen"})
+    assert constant["conductivity"] == 100.0 and constant["seed"] is None

@@ -47,8 +47,9 @@ from typing import Callable, Mapping
 
 import numpy as np
 
-from ..analysis import SCALARS, evaluate
+from ..analysis import MODEL_SLOTS, SCALARS, evaluate, ignored_inputs, physics_options
 from ..config import EngineConfig
+from ..gas.equilibrium import SEEDS
 from ..design.core import solve_sweep
 from ..design.problem import (Problem, ProblemError, from_data, header_issues, line_for,
                               load_problem, name_issue, parse, read_text, set_data)
@@ -67,14 +68,20 @@ RANGE_KEYS = {"start", "stop", "num"}
 
 NUMERIC_INPUTS = ("mach",) + DESIGN
 FLAG_INPUTS = ("mhd", "choke_rule")
-EVALUATE_INPUTS = NUMERIC_INPUTS + FLAG_INPUTS + ("enthalpy",)
-"""Names an evaluation sweep may set in ``base`` or sweep: evaluate's keywords and ``enthalpy``."""
+MODEL_CHOICES = {"enthalpy": ENTHALPIES, **{slot: tuple(models)
+                                           for slot, models in MODEL_SLOTS.items()},
+                 "seed": SEEDS}
+"""The physics options an evaluation sweep may set, with their choices (the registries')."""
+EVALUATE_INPUTS = NUMERIC_INPUTS + FLAG_INPUTS + tuple(MODEL_CHOICES)
+"""Names an evaluation sweep may set in ``base`` or sweep: evaluate's keywords and the
+physics options (``enthalpy``, ``chemistry``, ``conductivity_model``, ``electrodes``,
+``seed``)."""
 
 
 def _evaluate_defaults() -> dict:
     signature = inspect.signature(evaluate)
     return {**BASE_CASE, **{name: signature.parameters[name].default for name in FLAG_INPUTS},
-            "enthalpy": EngineConfig().enthalpy}
+            **{name: choices[0] for name, choices in MODEL_CHOICES.items()}}
 
 
 MAX_POINTS = 100_000
@@ -301,8 +308,8 @@ def _check_value(name, value, path) -> list:
         return [] if _is_number(value) else [(path, f"must be a number, got {value!r}")]
     if name in FLAG_INPUTS:
         return [] if isinstance(value, bool) else [(path, f"must be true or false, got {value!r}")]
-    if value not in ENTHALPIES:
-        return [(path, f"must be one of {', '.join(ENTHALPIES)}, got {value!r}")]
+    if value not in MODEL_CHOICES[name]:
+        return [(path, f"must be one of {', '.join(MODEL_CHOICES[name])}, got {value!r}")]
     return []
 
 
@@ -438,10 +445,16 @@ def _reason(error: BaseException) -> str:
 
 
 def _evaluate_row(inputs: dict) -> dict:
-    kwargs = {k: v for k, v in inputs.items() if k != "enthalpy"}
+    """One evaluation's row: its inputs (empty where the models ignore one: the seeded
+    plasma's ``conductivity``, the seed element without it), its outputs."""
+    kwargs = {k: v for k, v in inputs.items() if k not in MODEL_CHOICES}
     row = dict(inputs)
     try:
-        result = evaluate(config=EngineConfig(enthalpy=inputs["enthalpy"]), **kwargs)
+        config = EngineConfig(**{k: inputs[k] for k in MODEL_CHOICES})
+        used = physics_options(config)
+        row.update({name: None for name in ignored_inputs(config)})
+        row.update({name: None for name in MODEL_CHOICES if name not in used})
+        result = evaluate(config=config, **kwargs)
     except Exception as error:  # noqa: BLE001 -- a failed point is data, never a stop
         row.update({k: None for k in SCALARS})
         row.update(generator_angle_deg_used=None, combustor_angle_deg_used=None,
