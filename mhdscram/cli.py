@@ -364,9 +364,8 @@ def cmd_optimise(args) -> int:
     _on_interrupt(lambda: f"interrupted; nothing was written, {out} keeps its earlier files")
     several = isinstance(problem, MultiPointProblem)
     machs = problem.machs if several else (problem.mach,)
-    print(f"optimising {problem.name} at M {', '.join(f'{m:g}' for m in machs)} (the first "
-          f"solve of a problem builds its derivatives, about {10 * len(machs) + 10} s)...",
-          flush=True)
+    print(f"optimising {problem.name} at M {', '.join(f'{m:g}' for m in machs)} "
+          f"({_build_note(problem.config(), len(machs))})...", flush=True)
     result = optimise_multipoint(problem) if several else optimise(problem)
     _raise_if_interrupted()
     config = problem.config()
@@ -375,6 +374,17 @@ def cmd_optimise(args) -> int:
     if written:
         print("\nwrote " + ", ".join(str(w) for w in written))
     return solve_exit_code(result, args.command)
+
+
+def _build_note(config: EngineConfig, points: int) -> str:
+    """What the first solve's build costs: about 10 s a point with the thesis' models, far
+    more with a real-physics model (docs/performance.md), nothing once cached."""
+    thesis = EngineConfig(enthalpy=config.enthalpy)
+    if all(getattr(config, slot) == getattr(thesis, slot) for slot in MODEL_SLOTS):
+        return (f"the first solve of a problem builds its derivatives, about "
+                f"{10 * points + 10} s")
+    return ("the first solve with real-physics models builds its derivatives: minutes, "
+            "unless they are in the cache")
 
 
 def cmd_sweep(args) -> int:
@@ -527,10 +537,15 @@ def cmd_cache(args) -> int:
 
 
 def first_sentence(doc: str) -> str:
-    """The first sentence of a docstring, whatever its line breaks (a command's help line)."""
+    """The first sentence (or clause before a ``:`` or ``;``) of a docstring, outside
+    parentheses and whatever its line breaks: a command's help line."""
     text = " ".join(doc.split())
-    end = re.search(r"[.;:](\s|$)", text)
-    return text[:end.start()] if end else text
+    depth = 0
+    for i, char in enumerate(text):
+        depth += {"(": 1, ")": -1}.get(char, 0)
+        if depth == 0 and char in ".;:" and text[i + 1:i + 2] in ("", " "):
+            return text[:i]
+    return text
 
 
 def _command(sub, name, fn, **kwargs):

@@ -312,6 +312,8 @@ def test_help_lines_are_whole_sentences(capsys):
         doc = " ".join(sub.choices[choice.dest].description.split())
         assert doc.startswith(choice.help) and doc[len(choice.help)] in ".;:"
     assert first_sentence("Evaluate the whole\n    engine. More.") == "Evaluate the whole engine"
+    assert first_sentence("Optimise (default: the base case), and write.") == \
+        "Optimise (default: the base case), and write"
 
 
 def test_validate_json_and_a_subcommands_usage(capsys):
