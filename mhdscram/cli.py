@@ -869,7 +869,9 @@ def main(argv=None) -> int:
         output.release()
         if previous is not None:
             signal.signal(signal.SIGINT, previous)
-        if argv is not None:  # the next call in this process may say its own
+        if argv is not None:  # the next call in this process starts afresh
+            _Signal.received.clear()
+            output.INTERRUPTED.clear()
             with contextlib.suppress(RuntimeError):
                 _Signal.said.release()
 
