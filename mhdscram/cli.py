@@ -223,6 +223,11 @@ def cmd_evaluate(args) -> int:
     return 0
 
 
+class _Default(float):
+    """A design flag's default (the thesis' base value), told apart from the same value
+    given on the command line (a design file's value then stands)."""
+
+
 PHYSICS_FLAGS = ("enthalpy", "chemistry", "conductivity_model", "electrodes", "seed")
 """The physics options ``evaluate`` takes as flags (their choices from the registries)."""
 
@@ -232,7 +237,7 @@ def _evaluations(args) -> list:
     optimum (one per operating point), then every flag given."""
     flags = {k: getattr(args, k).replace("-", "_") for k in PHYSICS_FLAGS
              if getattr(args, k) is not None}
-    given = {k: getattr(args, k) for k in INPUTS if getattr(args, k) is not None}
+    given = {k: getattr(args, k) for k in INPUTS if not isinstance(getattr(args, k), _Default)}
     if args.file is None:
         if args.design is not None or args.set:
             raise InputError("--design" if args.design else "--set",
@@ -587,7 +592,7 @@ def _parser() -> argparse.ArgumentParser:
                    help="with FILE: override a value, e.g. --set fixed.conductivity=200")
     p.add_argument("--mach", type=float, help=mach_help + "; required without FILE")
     for name, i in INPUTS.items():
-        p.add_argument(i.flag, dest=name, type=float, default=None,
+        p.add_argument(i.flag, dest=name, type=float, default=_Default(i.base),
                        help=f"{i.meaning} [{i.unit}], {i.range_text()} (default: the file's, "
                             f"else {i.base:g})")
     p.add_argument("--no-mhd", action="store_true", help="switch the generator's field off")
