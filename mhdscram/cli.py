@@ -7,11 +7,13 @@ stderr with exit code 1, never as a traceback. Exit codes: 0 done; 1 bad input;
 143 terminated (SIGTERM). Only this module prints, claims output folders
 (:mod:`mhdscram.output`) and chooses exit codes.
 
-Run as a program (``mhdscram``, ``python -m mhdscram``), an interrupt is taken at once,
-wherever the work is (a C compile, a cache load, an IPOPT iteration, a figure): a
-watcher thread woken by the signal (``signal.set_wakeup_fd``) stops every rename of a
-result into place, removes the temporary files, stops the child processes, prints one
-line and ends the process. The folder keeps the files it had before.
+Run as a program (``mhdscram``, ``python -m mhdscram``), the command runs in a child
+process its parent supervises, so that an interrupt is taken within about a second
+wherever the work is (a C compile, where ``system()`` ignores SIGINT, a cache load, an
+IPOPT iteration, a figure): the command stops by itself where it can (KeyboardInterrupt),
+else the parent stops it and every process below it, removes its temporary files, prints
+one line and exits 130. No result is renamed into place after the signal; the folder keeps
+the files it had before.
 """
 
 from __future__ import annotations
@@ -79,6 +81,7 @@ def output_folder(path, default, command: str | None = None, name: str | None = 
             pass
         if command is not None:
             output.claim(out, command, name, force)
+            _claimed(out)
     except OSError as error:
         raise MhdscramError(f"cannot write to the output folder {out}: "
                             f"{error.strerror or error}") from None
@@ -366,7 +369,6 @@ def cmd_optimise(args) -> int:
     problem = _problem(args)
     out = output_folder(args.output, Path("results") / problem.name, "optimise", problem.name,
                         args.force)
-    _on_interrupt(lambda: f"interrupted; nothing was written, {out} keeps its earlier files")
     several = isinstance(problem, MultiPointProblem)
     machs = problem.machs if several else (problem.mach,)
     print(f"optimising {problem.name} at M {', '.join(f'{m:g}' for m in machs)} "
@@ -396,7 +398,7 @@ def cmd_sweep(args) -> int:
     """Run a sweep file (evaluations or optimisations); CSV and JSON, resumable, parallel."""
     from concurrent.futures.process import BrokenProcessPool
 
-    from .studies.sweep import JOURNAL, finished_points, load_sweep, run_sweep
+    from .studies.sweep import JOURNAL, load_sweep, run_sweep
 
     sweep = load_sweep(args.file)
     if args.jobs < 1:
@@ -406,20 +408,11 @@ def cmd_sweep(args) -> int:
                          "such as tcp://HOST:PORT")
     out = output_folder(args.output, Path("results") / sweep.name, "sweep", sweep.name,
                         args.force)
-
-    def kept() -> str:
-        done = finished_points(out)
-        if not done:
-            return "no point was finished"
-        return (f"{done} finished point(s) are kept in {out / JOURNAL}; run the same command "
-                "again to resume")
-
-    _on_interrupt(lambda: f"interrupted; {kept()}")
     try:
         result = run_sweep(sweep, out, jobs=args.jobs, scheduler=args.scheduler,
                            progress=sys.stderr.isatty())
     except BrokenProcessPool:
-        print(f"mhdscram sweep: a worker process died; {kept()}", file=sys.stderr)
+        print(f"mhdscram sweep: a worker process died; {_kept(out)}", file=sys.stderr)
         return 1
     except OSError as error:
         print(f"mhdscram sweep: cannot write to {out} ({error.strerror or error}); the points "
@@ -446,8 +439,6 @@ def cmd_figures(args) -> int:
         raise InputError("--jobs", f"must be at least 1, got {args.jobs}")
     name = "real-physics" if args.real_physics else "thesis-figures"
     out = output_folder(args.output, Path("results") / name, "figures", name, args.force)
-    _on_interrupt(lambda: f"interrupted; {out} keeps every file finished before (run again "
-                          "to resume the sweeps)")
     start = time.perf_counter()
     try:
         files = (write_study(out) if args.real_physics
@@ -468,7 +459,6 @@ def cmd_front(args) -> int:
     problem = front_problem(args.mach)
     out = output_folder(args.output, Path("results") / f"front-m{args.mach:g}", "front",
                         problem.name, args.force)
-    _on_interrupt(lambda: f"interrupted; nothing was written, {out} keeps its earlier files")
     print(f"tracing the Isp / electric power front at M{args.mach:g} ({args.points} points; "
           "the first solve builds the derivatives, about 20 s)...", flush=True)
     result = trade_off_front(problem, args.points)
@@ -679,64 +669,99 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
-_NOTE: list = []
-"""What the interrupt line says for the running command (set by :func:`_on_interrupt`)."""
 SIGNALS = {signal.SIGINT: "interrupted", signal.SIGTERM: "terminated"}
 GRACE = 1.0
-"""Seconds the main thread gets, after a signal, to stop by itself (a KeyboardInterrupt:
-the sweep stops its pool, a cache build its helper) before the watcher ends the process
-(the main thread is then in C code: a compile, an IPOPT iteration, a load)."""
+"""Seconds the command gets, after a signal, to stop by itself (a KeyboardInterrupt: the
+sweep stops its pool, a cache build its helper) before the supervisor ends it (it is then
+in C code that does not look at signals: a compile, an IPOPT iteration, a load)."""
 STOP_WAIT = 2.0
 """Seconds the child processes get to end on SIGINT (a cache build removes its compile
 files) before they are killed."""
-
-
-def _on_interrupt(note) -> None:
-    """Say ``note()`` (instead of a plain "interrupted") if this command is interrupted."""
-    _NOTE[:] = [note]
+_FOLDER: list = []
+"""The output folder this command claimed (what its interrupt line speaks of)."""
 
 
 class _Signal:
     """The signal being handled: its number, whether its one line has been said and, in
-    the program, the real stderr kept for that line (:func:`_silence`)."""
+    the program, the real stderr kept for that line (:func:`_silence`) and the pipe to
+    the supervisor (:func:`_supervise`)."""
 
     number = signal.SIGINT
     received = threading.Event()
     said = threading.Lock()
     program = False
     stderr: int | None = None
-    silencing = threading.Lock()
+    supervisor: int | None = None
+
+
+def _kept(out: Path) -> str:
+    """What a sweep's folder keeps: its journal's finished points."""
+    from .studies.sweep import JOURNAL, finished_points
+
+    done = finished_points(out)
+    if not done:
+        return "no point was finished"
+    return (f"{done} finished point(s) are kept in {out / JOURNAL}; run the same command "
+            "again to resume")
+
+
+def _interrupt_line(command: str, out: Path | None, number: int) -> str:
+    """The one line a signal ends ``command`` with (its output folder ``out``)."""
+    word = SIGNALS[number]
+    if out is None:
+        return f"mhdscram {command}: {word}"
+    if command == "sweep":
+        return f"mhdscram {command}: {word}; {_kept(out)}"
+    if command == "figures":
+        return (f"mhdscram {command}: {word}; {out} keeps every file finished before (run "
+                "again to resume the sweeps)")
+    return f"mhdscram {command}: {word}; nothing was written, {out} keeps its earlier files"
+
+
+SAID = b"said\0\n"
+"""What the command tells its supervisor once it has said its interrupt line."""
+
+
+def _claimed(out: Path) -> None:
+    """Remember the claimed folder (and tell the supervisor, which cleans it if it must)."""
+    _FOLDER[:] = [out]
+    if _Signal.supervisor is not None:
+        with contextlib.suppress(OSError):
+            os.write(_Signal.supervisor, f"{out.resolve()}\n".encode())
 
 
 def _silence() -> None:
     """In the program, after a signal: whatever else reaches stderr (CasADi's report of the
     compile the signal stopped, the warnings that follow) goes to /dev/null; the one line
     goes to the real stderr."""
-    with _Signal.silencing:
-        if not _Signal.program or _Signal.stderr is not None:
-            return
-        _Signal.stderr = os.dup(2)
-        null = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(null, 2)
-        os.close(null)
+    if not _Signal.program or _Signal.stderr is not None:
+        return
+    _Signal.stderr = os.dup(2)
+    null = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(null, 2)
+    os.close(null)
 
 
-def _say_interrupted(command: str) -> bool:
-    """Print the interrupt's one line, unless it was printed already; True if printed."""
+def _say_interrupted(command: str) -> None:
+    """Print the interrupt's one line, unless it was printed already."""
     if not _Signal.said.acquire(blocking=False):
-        return False
-    line = f"mhdscram {command}: {_NOTE[0]() if _NOTE else SIGNALS[_Signal.number]}\n"
+        return
+    line = _interrupt_line(command, _FOLDER[0] if _FOLDER else None, _Signal.number) + "\n"
     if _Signal.stderr is None:
         print(line, end="", file=sys.stderr, flush=True)
     else:
         os.write(_Signal.stderr, line.encode())
-    return True
+    if _Signal.supervisor is not None:  # the supervisor need not say it again
+        with contextlib.suppress(OSError):
+            os.write(_Signal.supervisor, SAID)
 
 
 def _on_signal(number, frame):
-    """SIGINT or SIGTERM in the main thread: no file is renamed into place any more (a
-    result IPOPT returns after the interrupt, as NonIpopt_Exception_Thrown or an
-    infeasible point, is not written), and KeyboardInterrupt is raised."""
+    """SIGINT or SIGTERM in the command: no file is renamed into place any more (a result
+    IPOPT returns after the interrupt, as NonIpopt_Exception_Thrown or an infeasible
+    point, is not written), and KeyboardInterrupt is raised (once)."""
+    if _Signal.received.is_set():
+        return
     _Signal.number = number
     _Signal.received.set()
     output.INTERRUPTED.set()
@@ -745,8 +770,9 @@ def _on_signal(number, frame):
 
 
 def _raise_if_interrupted() -> None:
-    """A solve that returned after a signal is the interrupt, whatever IPOPT's status (CasADi
-    turns the KeyboardInterrupt raised in an IPOPT callback into a status)."""
+    """A solve or a build that returned after a signal is the interrupt, whatever it
+    returned (CasADi turns a KeyboardInterrupt raised in an IPOPT callback into a status,
+    and a compile a Ctrl-C stopped into a slower stand-in)."""
     if _Signal.received.is_set():
         raise KeyboardInterrupt
 
@@ -775,68 +801,91 @@ def _alive(pid: int) -> bool:
 
 def _tracker(pid: int) -> bool:
     """Whether ``pid`` is multiprocessing's resource tracker (it ends by itself, cleaning
-    up, when this process has ended)."""
+    up, when its parent has ended)."""
     try:
         return b"resource_tracker" in Path(f"/proc/{pid}/cmdline").read_bytes()
     except OSError:
         return False
 
 
-def _stop_children() -> None:
-    """Interrupt every descendant process (but the resource tracker), then kill those still
-    running after STOP_WAIT."""
-    children = [pid for pid in _descendants(os.getpid()) if not _tracker(pid)]
-    for pid in children:
+def _stop(pids: list) -> None:
+    """Interrupt the processes ``pids``, then kill those still running after STOP_WAIT."""
+    for pid in pids:
         with contextlib.suppress(OSError):
             os.kill(pid, signal.SIGINT)
     deadline = time.monotonic() + STOP_WAIT
     while time.monotonic() < deadline:
-        for pid in children:
+        for pid in pids:
             with contextlib.suppress(OSError):  # not a direct child: its parent reaps it
                 os.waitpid(pid, os.WNOHANG)
-        if not any(_alive(pid) for pid in children):
+        if not any(_alive(pid) for pid in pids):
             return
         time.sleep(0.02)
-    for pid in children:
+    for pid in pids:
         with contextlib.suppress(OSError):
             os.kill(pid, signal.SIGKILL)
 
 
-def _watch_signals(command: str) -> None:
-    """Take SIGINT and SIGTERM at once, wherever the main thread is (see the module
-    docstring): the main thread gets a KeyboardInterrupt (:func:`_on_signal`); if the
-    process has not ended :data:`GRACE` seconds later, a watcher thread, woken by the
-    signal itself (``signal.set_wakeup_fd``), removes the temporary files, stops the child
-    processes, says the one line if the main thread has not and ends the process with
-    128 + the signal's number."""
-    _Signal.program = True
+def _stop_children() -> None:
+    """Stop every descendant process (but the resource tracker)."""
+    _stop([pid for pid in _descendants(os.getpid()) if not _tracker(pid)])
+
+
+def _supervise(command: str) -> int | None:
+    """Run the command in a forked child and supervise it: returns None in the child, the
+    exit code in the parent. A signal reaches the child (forwarded once, as SIGINT); if it
+    has not ended :data:`GRACE` seconds later (it is in C code, where a Python signal
+    handler does not run and ``system()`` ignores SIGINT), the parent freezes the child
+    (SIGSTOP: it prints nothing more), stops every process below it (:func:`_stop`: a
+    cache build's helper cleans up on SIGINT), kills it, removes its temporary files from
+    the folder it claimed, says the one line and exits with 128 + the signal's number."""
     read, write = os.pipe()
-    os.set_blocking(write, False)
-    signal.set_wakeup_fd(write, warn_on_full_buffer=False)
+    child = os.fork()
+    if child == 0:
+        os.close(read)
+        _Signal.supervisor = write
+        return None
+    os.close(write)
+    received: list = []
     for number in SIGNALS:
-        signal.signal(number, _on_signal)
-
-    def watch():
-        while True:
-            number = os.read(read, 1)[0]
-            if number in SIGNALS:
-                break
-        _Signal.number = number
-        output.INTERRUPTED.set()
-        _silence()
-        time.sleep(GRACE)
-        output.abandon()
-        _stop_children()
-        _say_interrupted(command)
-        os._exit(128 + number)
-
-    threading.Thread(target=watch, name="mhdscram-signals", daemon=True).start()
+        signal.signal(number, lambda number, frame: received.append(number))
+    deadline = None
+    while True:
+        done, status = os.waitpid(child, os.WNOHANG)
+        if done:
+            return os.waitstatus_to_exitcode(status) % 256
+        if received and deadline is None:
+            deadline = time.monotonic() + GRACE
+            with contextlib.suppress(OSError):
+                os.kill(child, signal.SIGINT)
+        if deadline is not None and time.monotonic() > deadline:
+            break
+        time.sleep(0.02)
+    with contextlib.suppress(OSError):  # frozen: it prints nothing of what follows
+        os.kill(child, signal.SIGSTOP)
+    _stop([pid for pid in _descendants(child) if not _tracker(pid)])
+    with contextlib.suppress(OSError):
+        os.kill(child, signal.SIGKILL)
+        os.waitpid(child, 0)
+    os.set_blocking(read, False)
+    try:
+        told = os.read(read, 1 << 16).decode().splitlines()
+    except OSError:
+        told = []
+    folders = [line for line in told if line != SAID.decode().strip()]
+    for folder in folders:
+        for spare in Path(folder).glob(f".*.{child}.tmp"):
+            spare.unlink(missing_ok=True)
+    out = Path(folders[-1]) if folders else None
+    if len(folders) == len(told):
+        print(_interrupt_line(command, out, received[0]), file=sys.stderr, flush=True)
+    return 128 + received[0]
 
 
 def main(argv=None) -> int:
     """Run the command line; returns the process exit code. Called without ``argv`` (as
-    the program) it also takes over SIGINT and SIGTERM (:func:`_watch_signals`); with
-    ``argv``, SIGINT only while it runs (:func:`_on_signal`)."""
+    the program) it runs the command in a supervised child (:func:`_supervise`); with
+    ``argv``, SIGINT raises KeyboardInterrupt while it runs (:func:`_on_signal`)."""
     from .design.problem import ProblemError
 
     parser = _parser()
@@ -847,12 +896,18 @@ def main(argv=None) -> int:
     _Signal.received.clear()
     output.INTERRUPTED.clear()
     if threading.current_thread() is threading.main_thread():
-        if argv is None:
-            _watch_signals(args.command)
+        if argv is None and hasattr(os, "fork"):
+            code = _supervise(args.command)
+            if code is not None:
+                return code
+            _Signal.program = True
+            for number in SIGNALS:
+                signal.signal(number, _on_signal)
         else:
             previous = signal.signal(signal.SIGINT, _on_signal)
     try:
         code = args.run(args)
+        _raise_if_interrupted()
         sys.stdout.flush()
         return code
     except ProblemError as error:  # one line per problem, each starting file:line:
@@ -870,7 +925,7 @@ def main(argv=None) -> int:
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 141
     finally:
-        _NOTE.clear()
+        _FOLDER.clear()
         output.release()
         if previous is not None:
             signal.signal(signal.SIGINT, previous)
