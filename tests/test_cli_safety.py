@@ -88,6 +88,42 @@ def test_ctrl_c_in_a_solve_is_exit_130_one_line_and_keeps_the_earlier_files(tmp_
     assert _gone(int(helper))  # killed after cli.STOP_WAIT, not orphaned
 
 
+@pytest.mark.skipif(not pathlib.Path("/proc/self/task").is_dir(), reason="Linux /proc")
+def test_ctrl_c_in_a_c_compile_is_exit_130_one_line_and_no_compiler_left(tmp_path):
+    """system() ignores SIGINT while the compiler runs: the supervisor ends it anyway."""
+    from mhdscram import cache
+    from mhdscram.cli import _descendants
+
+    if cache.compiler() is None:
+        pytest.skip("no C compiler on PATH")
+    process = subprocess.Popen([sys.executable, "-m", "mhdscram", "evaluate", "--mach", "9"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                               env={**_env(), "MHDSCRAM_CACHE_DIR": str(tmp_path)})
+    deadline = time.monotonic() + 120
+    compiling = []
+    while not compiling:
+        assert process.poll() is None and time.monotonic() < deadline
+        below = _descendants(process.pid)
+        compiling = [pid for pid in below if _command_of(pid) in COMPILERS]
+        time.sleep(0.02)
+    process.send_signal(signal.SIGINT)
+    out, err = process.communicate(timeout=30)
+    assert process.returncode == 130 and out == ""
+    assert err.strip().splitlines() == ["mhdscram evaluate: interrupted"]
+    time.sleep(0.2)
+    assert all(_gone(pid) for pid in below)
+
+
+COMPILERS = ("cc1", "gcc", "cc", "clang", "as", "ld", "collect2")
+
+
+def _command_of(pid):
+    try:
+        return pathlib.Path(f"/proc/{pid}/comm").read_text().strip()
+    except OSError:
+        return ""
+
+
 def test_an_interrupt_ipopt_swallowed_is_the_interrupt_not_a_result(tmp_path, monkeypatch,
                                                                      capsys):
     """CasADi turns the KeyboardInterrupt of an IPOPT callback into
