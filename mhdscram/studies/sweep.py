@@ -31,6 +31,7 @@ reported as ``file:line: key.path: message`` (see docs/studies.md).
 from __future__ import annotations
 
 import csv
+import functools
 import hashlib
 import inspect
 import io
@@ -78,7 +79,10 @@ physics options (``enthalpy``, ``chemistry``, ``conductivity_model``, ``electrod
 ``seed``)."""
 
 
+@functools.lru_cache(maxsize=1)
 def _evaluate_defaults() -> dict:
+    """evaluate's defaults and the thesis' models (read once: a sweep asks for every point;
+    the dict is only read)."""
     signature = inspect.signature(evaluate)
     return {**BASE_CASE, **{name: signature.parameters[name].default for name in FLAG_INPUTS},
             **{name: choices[0] for name, choices in MODEL_CHOICES.items()}}
