@@ -218,6 +218,7 @@ def cmd_evaluate(args) -> int:
     its Mach number(s)."""
     results = [evaluate(mach, **design, mhd=not args.no_mhd, choke_rule=not args.no_choke_rule,
                         config=config) for mach, design, config in _evaluations(args)]
+    _raise_if_interrupted()  # a compile the signal stopped: CasADi's stand-in answered
     if args.json:
         data = [r.to_dict() for r in results]
         print(output.json_text(data[0] if len(data) == 1 else data))
