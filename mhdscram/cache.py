@@ -13,21 +13,42 @@ what decides its code:
 
 Place: ``$MHDSCRAM_CACHE_DIR`` if set, else ``$XDG_CACHE_HOME/mhdscram``, else
 ``~/.cache/mhdscram``. ``MHDSCRAM_CACHE=0`` switches the cache off (every
-process builds and compiles its own functions). Entries are written to a
-temporary file in the same directory and renamed into place (``os.replace``),
-so concurrent processes and Dask workers share the cache safely: a reader sees
-a whole entry or none. A directory that cannot be written costs only speed,
-with one warning. Compile files go to ``build/`` in the cache directory (a
-directory of the user, never the root of the system's temporary directory);
-CasADi removes them when the process ends (and this module the libraries it
-extracted to load embedded code), a Ctrl-C during a compile removes the files
-of that compile, and files left by a killed process go after an hour.
+process builds and compiles its own functions).
+
+An entry is a header line (a format tag, the SHA-256 and length of its body, where
+the body names compiled libraries) and the body: CasADi's serialisation of the
+function, zlib-compressed (CasADi writes every byte as two letters, so the text
+shrinks about six times). A reader checks the tag, the length and the checksum
+before CasADi sees a byte: a truncated or damaged entry is rebuilt and replaced,
+silently. Entries are written to a temporary file in the same directory and renamed
+into place (``os.replace``), so concurrent processes and Dask workers share the
+cache: a reader sees a whole entry or none. Loading embedded machine code makes
+CasADi write the library out to the path it was compiled at and map it; two processes
+loading one entry would write and map one file, and a rewrite under another's map
+kills it (a bus error). So each process loads into a directory of its own
+(``build/load-<pid>-*``, the library paths in the text rewritten to it), removed at
+exit, or by a later process once the one that made it has gone.
+
+The entries hold machine code that is loaded and run, so, as ssh does with its keys,
+a cache directory that is not the user's own or that other users may write
+(group- or world-writable) is refused with one warning: it is neither read nor
+written, which costs what an unwritable directory costs (every process builds its
+own functions). A directory that cannot be written costs only speed, with one
+warning. The entries' total size is capped (:data:`DEFAULT_LIMIT_MB`, or
+``$MHDSCRAM_CACHE_MAX_MB``): after a store, the least recently used (loaded or
+written) go until the rest fits.
+
+Compile files go to ``build/`` in the cache directory (a directory of the user,
+never the root of the system's temporary directory); CasADi removes them when the
+process ends, a Ctrl-C during a compile removes the files of that compile, and files
+left by a killed process go after an hour.
 """
 
 from __future__ import annotations
 
 import atexit
 import hashlib
+import json
 import os
 import pickle
 import platform
@@ -39,6 +60,7 @@ import sys
 import tempfile
 import time
 import warnings
+import zlib
 from pathlib import Path
 from typing import Callable
 
@@ -61,6 +83,15 @@ optimisation's 30 iterations took 2.27 s against 1.33 s at -O1 and a total-Isp g
 18.5 against 10.9 ms (same machine, same load). The persistent cache pays the compile
 once per machine, so the run time decides (docs/performance.md)."""
 SUFFIX = ".casadi"
+ENV_LIMIT = "MHDSCRAM_CACHE_MAX_MB"
+"""Environment variable that sets the cap on the entries' total size [MB, 10^6 bytes]."""
+DEFAULT_LIMIT_MB = 300.0
+"""Cap on the entries' total size [MB] when ``MHDSCRAM_CACHE_MAX_MB`` is not set."""
+FORMAT = b"mhdscram-cache-entry 1"
+"""First word of an entry's header line (a new layout gets a new tag)."""
+COMPRESSION_LEVEL = 1
+"""zlib level of an entry's body: level 1 packs CasADi's two-letters-a-byte text about
+six times (level 6 seven times, at three times the compile time)."""
 STALE_BUILD_SECONDS = 3600.0
 """Compile files older than this are leftovers of a killed process."""
 
@@ -111,23 +142,72 @@ def _remove_stale_build_files():
             pass
 
 
+def limit_bytes() -> float:
+    """Cap on the entries' total size [bytes] (``MHDSCRAM_CACHE_MAX_MB``, else
+    :data:`DEFAULT_LIMIT_MB`; a value that is no positive number gives the default)."""
+    try:
+        limit = float(os.environ.get(ENV_LIMIT, DEFAULT_LIMIT_MB))
+    except ValueError:
+        limit = DEFAULT_LIMIT_MB
+    return 1e6 * (limit if limit > 0.0 else DEFAULT_LIMIT_MB)
+
+
+def _owned_and_private(path: Path) -> bool:
+    """True when ``path`` belongs to this user and neither its group nor others may write it."""
+    status = path.stat()
+    return status.st_uid == os.getuid() and not status.st_mode & 0o022
+
+
+_TRUST: dict = {}
+
+
+def trusted() -> bool:
+    """True when the cache directory may be used: made if missing (mode 700), this user's
+    own and writable by no one else (group or others). Anything else is refused with one
+    warning and the cache is neither read nor written (the rule ssh applies to its keys:
+    the entries hold machine code that is loaded and run). A directory that cannot be
+    made is no danger: it is used for reading what is there, writes fail with a warning."""
+    root = directory()
+    if str(root) not in _TRUST:
+        try:
+            root.mkdir(parents=True, exist_ok=True, mode=0o700)
+            _TRUST[str(root)] = _owned_and_private(root)
+        except OSError:
+            _TRUST[str(root)] = not root.exists() or _owned_and_private(root)
+        if not _TRUST[str(root)]:
+            _warn_once(f"refusing {root}: it is not yours or other users may write it (it "
+                       "would hold machine code that is loaded and run); compiled functions "
+                       "are rebuilt in every process (results are the same, only slower). "
+                       "Use a directory only you can write (chmod go-w), or set "
+                       f"{ENV_DIR}")
+    return _TRUST[str(root)]
+
+
+def usable() -> bool:
+    """True when the cache is on (:func:`enabled`) and its directory :func:`trusted`."""
+    return enabled() and trusted()
+
+
 _BUILD: dict = {}
 
 
 def build_directory() -> str:
-    """The directory for CasADi's compile files: ``build/`` in the cache directory.
+    """The directory for CasADi's compile files: ``build/`` in the cache directory (a
+    private temporary directory when the cache directory is refused or cannot be made).
 
     CasADi removes each function's files when the function is freed; files
     older than :data:`STALE_BUILD_SECONDS` (a killed process) go at the next exit.
     """
-    if "directory" not in _BUILD:
-        root = directory() / "build"
+    root = directory() / "build"
+    if str(root) not in _BUILD:
         try:
+            if not trusted():
+                raise PermissionError(str(root))
             root.mkdir(parents=True, exist_ok=True, mode=0o700)
-            _BUILD["directory"] = str(root)
+            _BUILD[str(root)] = str(root)
         except OSError:
-            _BUILD["directory"] = tempfile.mkdtemp(prefix="mhdscram-jit-")
-    return _BUILD["directory"]
+            _BUILD[str(root)] = tempfile.mkdtemp(prefix="mhdscram-jit-")
+    return _BUILD[str(root)]
 
 
 def jit_options() -> dict:
@@ -202,19 +282,60 @@ def _warn_once(message: str):
         warnings.warn(f"mhdscram cache: {message}", CacheWarning, stacklevel=3)
 
 
+def _encoded(data: bytes) -> bytes:
+    """``data`` as CasADi's serialisation writes it: each byte as two letters a-p, the low
+    four bits first."""
+    return bytes(c for byte in data for c in (97 + (byte & 15), 97 + (byte >> 4)))
+
+
+def _decoded(text: bytes) -> bytes:
+    """The bytes that :func:`_encoded` wrote as ``text``."""
+    return bytes((text[i] - 97) | (text[i + 1] - 97) << 4 for i in range(0, len(text) - 1, 2))
+
+
+LIBRARY_SUFFIXES = (b".so", b".dylib", b".dll")
+LENGTH_FIELD = 8
+"""Letters of a string's length in CasADi's serialisation (a 4-byte integer, little-endian)."""
+
+
+def _library_fields(text: bytes, root: str) -> list:
+    """[start, end) of every string field of ``text`` (a serialised function) that names a
+    compiled library below ``root``: the length field and the path after it."""
+    prefix, fields = _encoded(root.rstrip(os.sep).encode() + os.sep.encode()), []
+    at = text.find(prefix)
+    while at >= 0:
+        if at % 2 == 0 and at >= LENGTH_FIELD:
+            length = int.from_bytes(_decoded(text[at - LENGTH_FIELD:at]), "little")
+            end = at + 2 * length
+            if 0 < length < 4096 and end <= len(text) \
+                    and _decoded(text[at:end]).endswith(LIBRARY_SUFFIXES):
+                fields.append([at - LENGTH_FIELD, end])
+        at = text.find(prefix, at + 1)
+    return fields
+
+
 def _store(function: ca.Function, path: Path, stem: str):
-    """Save ``function`` to ``path`` atomically (temporary file, then rename) and drop
-    the entries of earlier model versions (same ``stem``)."""
+    """Save ``function`` to ``path`` atomically (temporary file, then rename), drop the
+    entries of earlier model versions (same ``stem``) and the least recently used beyond
+    the cap (:func:`limit_bytes`)."""
     tmp = None
     try:
-        path.parent.mkdir(parents=True, exist_ok=True)
+        path.parent.mkdir(parents=True, exist_ok=True, mode=0o700)
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.stem, suffix=".tmp")
         os.close(fd)
         function.save(tmp)
+        text = Path(tmp).read_bytes()
+        body = zlib.compress(text, COMPRESSION_LEVEL)
+        header = {"sha256": hashlib.sha256(body).hexdigest(), "bytes": len(body),
+                  "libraries": _library_fields(text, build_directory())}
+        with open(tmp, "wb") as file:
+            file.write(FORMAT + b" " + json.dumps(header).encode() + b"\n")
+            file.write(body)
         os.replace(tmp, path)
         for older in path.parent.glob(f"{stem}*{SUFFIX}"):
             if older != path:
                 older.unlink(missing_ok=True)
+        _evict(keep=path)
     except (OSError, RuntimeError) as error:
         _warn_once(f"cannot write {path.parent} ({type(error).__name__}); compiled functions "
                    "are rebuilt in every process (results are the same, only slower)")
@@ -223,28 +344,108 @@ def _store(function: ca.Function, path: Path, stem: str):
             os.unlink(tmp)
 
 
-_EXTRACTED: list = []
+def _evict(keep: Path):
+    """Remove the least recently used entries (oldest modification time: a load touches
+    its entry) until the total fits :func:`limit_bytes`; ``keep`` stays."""
+    found = []
+    for entry in entries():
+        try:
+            status = entry.stat()
+        except OSError:  # removed by another process meanwhile
+            continue
+        found.append((status.st_mtime, status.st_size, entry))
+    total, limit = sum(size for _, size, _ in found), limit_bytes()
+    for _, size, entry in sorted(found):
+        if total <= limit:
+            break
+        if entry != keep:
+            entry.unlink(missing_ok=True)
+            total -= size
 
 
-def _note_extracted(candidates):
-    """Remember the libraries CasADi wrote out to load embedded code, to remove at exit.
-
-    They must stay while the process runs (saving a function that holds a loaded one
-    reads them again) and CasADi leaves them behind. Only files this process has mapped
-    (``/proc/self/maps``) count: a new file in the build directory may also be another
-    process's compile in progress. Where there is no ``/proc`` they go once stale.
-    """
+def _checked_text(path: Path) -> bytes | None:
+    """The serialised function of the entry ``path`` and where it names libraries, or None
+    when there is no entry or it fails a check: this user's file, the format tag, the
+    body's length and SHA-256 (a truncated or damaged entry never reaches CasADi)."""
     try:
-        maps = Path("/proc/self/maps").read_text()
-    except OSError:
-        return
-    _EXTRACTED.extend(path for path in candidates if str(path) in maps)
+        with open(path, "rb") as file:
+            if os.fstat(file.fileno()).st_uid != os.getuid():
+                return None
+            tag, _, header = file.readline().rstrip(b"\n").rpartition(b" {")
+            body = file.read()
+        header = json.loads(b"{" + header)
+        if tag != FORMAT or len(body) != header["bytes"] \
+                or hashlib.sha256(body).hexdigest() != header["sha256"]:
+            return None
+        return zlib.decompress(body), header["libraries"]
+    except (OSError, ValueError, KeyError, TypeError, zlib.error):
+        return None
+
+
+_LOAD_DIRECTORY: dict = {}
+_LOADED = iter(range(1 << 62))
+
+
+def load_directory() -> Path:
+    """This process's own directory for the libraries CasADi writes out to load embedded
+    code (``build/load-<pid>-*``): no other process writes there, so none rewrites a
+    library this one has mapped. Removed at exit."""
+    pid = os.getpid()  # a forked child gets its own
+    if pid not in _LOAD_DIRECTORY:
+        _LOAD_DIRECTORY[pid] = Path(tempfile.mkdtemp(prefix=f"load-{pid}-",
+                                                     dir=build_directory()))
+    return _LOAD_DIRECTORY[pid]
+
+
+def _relocated(text: bytes, fields: list, into: Path) -> bytes:
+    """``text`` with each library path field (``fields``, from :func:`_library_fields`)
+    naming a new file of ``into`` (the same suffix), its length field rewritten."""
+    parts, last = [], 0
+    for start, end in fields:
+        original = _decoded(text[start + LENGTH_FIELD:end])
+        name = os.fsencode(into / f"{next(_LOADED)}{Path(os.fsdecode(original)).suffix}")
+        parts += [text[last:start], _encoded(len(name).to_bytes(LENGTH_FIELD // 2, "little")), _encoded(name)]
+        last = end
+    parts.append(text[last:])
+    return b"".join(parts)
+
+
+def _load(path: Path) -> ca.Function | None:
+    """The function stored at ``path``, loaded with its libraries written out to
+    :func:`load_directory`; None when the entry is missing or fails a check."""
+    checked = _checked_text(path)
+    if checked is None:
+        return None
+    text, fields = checked
+    try:
+        text = _relocated(text, fields, load_directory()).decode("ascii")
+        return ca.StringDeserializer(text).unpack()
+    except (OSError, RuntimeError, UnicodeDecodeError):
+        return None
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's process
+        return True
+    return True
 
 
 @atexit.register
 def _at_exit():
-    for path in _EXTRACTED:
-        path.unlink(missing_ok=True)
+    """Remove this process's load directory, those of processes that have gone, and stale
+    compile files."""
+    mine = _LOAD_DIRECTORY.pop(os.getpid(), None)
+    if mine is not None:
+        shutil.rmtree(mine, ignore_errors=True)
+    root = directory() / "build"
+    for other in root.glob("load-*-*") if root.is_dir() else ():
+        pid = other.name.split("-")[1]
+        if pid.isdigit() and not _alive(int(pid)):
+            shutil.rmtree(other, ignore_errors=True)
     _remove_stale_build_files()
 
 
@@ -269,22 +470,20 @@ def persistent_function(role: str, spec, build: Callable[[], ca.Function]) -> ca
     ``spec`` is anything whose ``repr`` says what ``build()`` builds beyond the
     package's code (an EngineConfig, an NLP's structure); ``build()`` must depend
     on nothing else. A ``repr`` that holds a memory address (a lambda, a plain object)
-    would never be found again: such a function is built and not stored. A damaged
-    entry is rebuilt and replaced.
+    would never be found again: such a function is built and not stored. An entry that
+    fails its checks (truncated, damaged, another user's) is rebuilt and replaced.
     """
-    if not enabled() or _ADDRESS.search(repr(spec)):
+    if not usable() or _ADDRESS.search(repr(spec)):
         return build()
     path = entry_path(role, spec)
-    if path.is_file():
-        before = set(_build_files(0.0))
+    function = _load(path)
+    if function is not None:
+        LOADS["hits"] += 1
         try:
-            function = ca.Function.load(str(path))
-        except RuntimeError:
+            os.utime(path)  # recently used: the last to be evicted
+        except OSError:
             pass
-        else:
-            _note_extracted(set(_build_files(0.0)) - before)
-            LOADS["hits"] += 1
-            return function
+        return function
     LOADS["misses"] += 1
     started, failed = time.time(), LOADS["failed_compiles"]
     try:
@@ -300,9 +499,39 @@ def persistent_function(role: str, spec, build: Callable[[], ca.Function]) -> ca
 
 _CHILD = """
 import importlib, pickle, sys
+from mhdscram.cache import die_with_parent
+die_with_parent(int(sys.argv[2]))
 module, _, name = sys.argv[1].partition(":")
 getattr(importlib.import_module(module), name)(pickle.load(sys.stdin.buffer))
 """
+
+PR_SET_PDEATHSIG = 1
+"""Linux ``prctl`` option: the signal the kernel sends a process when its parent dies."""
+PARENT_POLL_SECONDS = 1.0
+"""Where there is no ``prctl``: how often a helper looks whether its parent is alive."""
+
+
+def die_with_parent(parent: int) -> None:
+    """Have this process (a :func:`build_elsewhere` helper) killed when its parent
+    ``parent`` ends, however it ends (SIGKILL, SIGTERM, a crash): on Linux the kernel
+    sends SIGKILL (``prctl(PR_SET_PDEATHSIG)``), elsewhere a thread that sees the parent
+    gone ends the process. A parent that is already gone ends it at once."""
+    import ctypes
+    import threading
+
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        watched = libc.prctl(PR_SET_PDEATHSIG, int(signal.SIGKILL), 0, 0, 0) == 0
+    except (OSError, AttributeError):
+        watched = False
+    if os.getppid() != parent:
+        os._exit(1)
+    if not watched:
+        def watch():
+            while os.getppid() == parent:
+                time.sleep(PARENT_POLL_SECONDS)
+            os._exit(1)
+        threading.Thread(target=watch, daemon=True).start()
 
 
 _ASKED: set = set()
@@ -316,17 +545,19 @@ def build_elsewhere(role: str, spec, target: str) -> subprocess.Popen | None:
     function through :func:`persistent_function` (``"mhdscram.engine:packed_engine_function"``
     for an engine). Nothing starts, and None is returned, when the cache is off, no
     compiler is on PATH, ``spec`` cannot be stored or sent, or the entry is there
-    already or was asked for once in this process. Wait for the process with :func:`finish_elsewhere` before loading the
-    entry; if it fails, the entry is missing and this process builds it as usual.
+    already or was asked for once in this process. Wait for the process with
+    :func:`finish_elsewhere` before loading the entry; if it fails, the entry is missing
+    and this process builds it as usual. The process dies with this one
+    (:func:`die_with_parent`): a killed parent leaves no helper building on.
     """
     path = entry_path(role, spec)
-    if (not enabled() or compiler() is None or _ADDRESS.search(repr(spec)) or path in _ASKED
+    if (not usable() or compiler() is None or _ADDRESS.search(repr(spec)) or path in _ASKED
             or path.is_file() or not _writable(directory())):
         return None
     _ASKED.add(path)  # once per process: a failed build is not tried again elsewhere
     try:
         data = pickle.dumps(spec)
-        process = subprocess.Popen([sys.executable, "-c", _CHILD, target],
+        process = subprocess.Popen([sys.executable, "-c", _CHILD, target, str(os.getpid())],
                                    stdin=subprocess.PIPE, stdout=subprocess.DEVNULL,
                                    stderr=subprocess.DEVNULL)
     except (OSError, pickle.PicklingError, AttributeError, TypeError):
@@ -343,7 +574,7 @@ def build_elsewhere(role: str, spec, target: str) -> subprocess.Popen | None:
 def _writable(root: Path) -> bool:
     """True when ``root`` exists (made if need be) and this process may write there."""
     try:
-        root.mkdir(parents=True, exist_ok=True)
+        root.mkdir(parents=True, exist_ok=True, mode=0o700)
     except OSError:
         return False
     return os.access(root, os.W_OK)
