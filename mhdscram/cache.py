@@ -486,15 +486,124 @@ def persistent_function(role: str, spec, build: Callable[[], ca.Function]) -> ca
         return function
     LOADS["misses"] += 1
     started, failed = time.time(), LOADS["failed_compiles"]
+    progress = show_progress(f"building {role} (compiled once per machine)",
+                             expected_seconds(role, spec))
     try:
         function = build()
     except KeyboardInterrupt:  # Ctrl-C in a compile: leave no compile files behind
         for leftover in _build_files(started):
             leftover.unlink(missing_ok=True)
         raise
+    finally:
+        finish_elsewhere(progress, stop=True)
     if LOADS["failed_compiles"] == failed:
+        _record(role, spec, time.time() - started)
         _store(function, path, _stem(role, spec))
     return function
+
+
+TIMINGS = "timings.json"
+"""File of the cache directory with the measured build times [s] (:func:`expected_seconds`)."""
+
+
+def _physics(spec) -> str:
+    """The model slots of the first configuration found in ``spec`` (itself, or inside
+    tuples), e.g. ``EquilibriumChemistry/SeededConductivity/ContinuousFaraday``: builds
+    of one physics cost about the same. Empty when there is none."""
+    if hasattr(spec, "chemistry") and hasattr(spec, "conductivity_model"):
+        slots = (spec.chemistry, spec.conductivity_model, getattr(spec, "electrodes", None))
+        return "/".join(type(slot).__name__ for slot in slots)
+    for part in spec if isinstance(spec, tuple) else ():
+        found = _physics(part)
+        if found:
+            return found
+    return ""
+
+
+def _timing_keys(role: str, spec) -> tuple:
+    return _stem(role, spec), f"{role}:{_physics(spec)}"
+
+
+def _timings() -> dict:
+    try:
+        return json.loads((directory() / TIMINGS).read_text())
+    except (OSError, ValueError):
+        return {}
+
+
+def expected_seconds(role: str, spec) -> float | None:
+    """How long a build of ``role`` for ``spec`` took on this machine last time: the same
+    function (an earlier model version), else the last build of that role with the same
+    physics (:func:`_physics`); None when there is no such measurement."""
+    measured = _timings()
+    for key_ in _timing_keys(role, spec):
+        if isinstance(measured.get(key_), (int, float)):
+            return float(measured[key_])
+    return None
+
+
+def _record(role: str, spec, seconds: float):
+    """Keep the build time of ``role`` for ``spec`` for :func:`expected_seconds`."""
+    if not usable() or _ADDRESS.search(repr(spec)):
+        return
+    measured = _timings()
+    measured.update(dict.fromkeys(_timing_keys(role, spec), round(seconds, 2)))
+    tmp = None
+    try:
+        fd, tmp = tempfile.mkstemp(dir=directory(), prefix="timings", suffix=".tmp")
+        with os.fdopen(fd, "w") as file:
+            json.dump(measured, file)
+        os.replace(tmp, directory() / TIMINGS)
+    except OSError:
+        pass
+    finally:
+        if tmp is not None and os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+PROGRESS_AFTER = 3.0
+"""Builds expected to take less [s] show no progress bar."""
+
+_PROGRESS = """
+import os, select, signal, sys, time
+from tqdm import tqdm
+label, expected = sys.argv[1], float(sys.argv[2]) if sys.argv[2] != "-" else None
+bar = tqdm(total=expected, desc=label, unit="s", file=sys.stderr, dynamic_ncols=True,
+           bar_format=("{desc}: {n:.0f} of about {total:.0f} s (measured here before) |{bar}|"
+                       if expected else "{desc}: {n:.0f} s (first build here: no estimate yet)"))
+
+def end(*_):
+    bar.close()
+    os._exit(0)
+
+signal.signal(signal.SIGINT, end)
+signal.signal(signal.SIGTERM, end)
+start = time.monotonic()
+while True:  # the parent holds the other end of standard input: end-of-file, it has gone
+    if select.select([sys.stdin], [], [], 0.5)[0] and not os.read(sys.stdin.fileno(), 1):
+        end()
+    bar.n = time.monotonic() - start
+    bar.refresh()
+"""
+
+
+def show_progress(label: str, expected: float | None) -> subprocess.Popen | None:
+    """Draw a progress bar of a build on the terminal's standard error (tqdm): seconds
+    gone against ``expected``, this machine's measurement (or, with none, the seconds
+    alone). It runs in a small process of its own, since a CasADi build holds the
+    interpreter lock for its whole length, and ends when it reads the end of the pipe this
+    process holds (this process gone); end it with :func:`finish_elsewhere` (``stop``).
+    Nothing is shown when standard error is no terminal, tqdm is missing, or the build is
+    expected to take less than :data:`PROGRESS_AFTER`."""
+    if (expected is not None and expected < PROGRESS_AFTER) or not sys.stderr.isatty():
+        return None
+    try:
+        import tqdm  # noqa: F401  (only to know it is there)
+        return subprocess.Popen([sys.executable, "-c", _PROGRESS, label,
+                                 "-" if expected is None else f"{expected:.1f}"],
+                                stdin=subprocess.PIPE)
+    except (ImportError, OSError):
+        return None
 
 
 _CHILD = """

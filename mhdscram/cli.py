@@ -242,8 +242,8 @@ def cmd_optimise(args) -> int:
     out = output_folder(args.output, Path("results") / problem.name)
     several = isinstance(problem, MultiPointProblem)
     machs = problem.machs if several else (problem.mach,)
-    print(f"optimising {problem.name} at M {', '.join(f'{m:g}' for m in machs)} (the first "
-          f"solve of a problem builds its derivatives, about {10 * len(machs) + 10} s)...",
+    print(f"optimising {problem.name} at M {', '.join(f'{m:g}' for m in machs)} (a problem's "
+          "first solve on this machine compiles its functions, with a progress bar)...",
           flush=True)
     result = optimise_multipoint(problem) if several else optimise(problem)
     written = write_result(result, out)
@@ -302,7 +302,8 @@ def cmd_front(args) -> int:
     problem = front_problem(args.mach)
     out = output_folder(args.output, Path("results") / f"front-m{args.mach:g}")
     print(f"tracing the Isp / electric power front at M{args.mach:g} ({args.points} points; "
-          "the first solve builds the derivatives, about 20 s)...", flush=True)
+          "the first solve on this machine compiles the functions, with a progress bar)...",
+          flush=True)
     result = trade_off_front(problem, args.points)
     result.write_csv(out / "front.csv")
     result.plot(out / "front.png")

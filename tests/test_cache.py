@@ -343,3 +343,38 @@ def test_a_thousand_mach_numbers_leave_memory_flat():
     for mach in machs[20:]:
         visit(mach)
     assert _rss_mb() - before < 50.0
+
+
+# --- progress of long builds ------------------------------------------------------------
+
+def test_a_build_time_is_measured_and_offered_as_the_next_estimate(private_cache):
+    """The estimate is this machine's measurement: the same function's (an earlier model
+    version), else the same role's with the same physics; none before any build."""
+    import time
+
+    config = EngineConfig()
+    assert cache.expected_seconds("slow", config) is None
+
+    def slow():
+        time.sleep(0.3)
+        return _tiny(1.0)
+
+    cache.persistent_function("slow", config, slow)
+    measured = cache.expected_seconds("slow", config)
+    assert 0.3 <= measured < 60
+    assert cache.expected_seconds("slow", (config, "another NLP")) == measured  # same physics
+    assert cache.expected_seconds("slow", "no configuration") is None
+
+
+def test_the_progress_bar_counts_against_the_estimate_and_ends_with_its_parent():
+    """The bar's process (a CasADi build holds the interpreter lock, so a thread could not
+    draw) shows seconds against the estimate and ends when its parent's pipe closes."""
+    import time
+
+    bar = subprocess.Popen([sys.executable, "-c", cache._PROGRESS, "building engine", "40"],
+                           stdin=subprocess.PIPE, stderr=subprocess.PIPE)
+    time.sleep(2.5)
+    bar.stdin.close()  # what the parent's exit does
+    drawn = bar.stderr.read()
+    assert bar.wait(timeout=30) == 0
+    assert b"building engine: 1 of about 40 s (measured here before)" in drawn
