@@ -6,8 +6,14 @@ subprocesses with ``MHDSCRAM_CACHE_DIR`` pointed at a temporary directory, so
 the user's cache is neither used nor touched by them. In-process figures use
 the user's cache. Prints a table; asserts nothing.
 
+The real-physics rows (issue 23: ``designs/seeded_power_m10.yaml`` optimised in a fresh
+process with an empty and a warm cache, ``mhdscram figures --real-physics`` warm, and the
+size of the cache all of them leave) use a private cache directory of their own; the
+empty-cache figures run take minutes (``--skip-real-physics`` leaves them out,
+``--skip-figures`` the real-physics figures too).
+
 Run: ``python benchmarks/bench_speed.py [--repeat N] [--skip-cold] [--skip-figures]
-[--before DIR]``.
+[--skip-real-physics] [--before DIR]``.
 
 "before" is commit 69e8f81 on the project's 2-core machine (the issue's and
 benchmarks/bench_evaluate.py's, bench_optimise.py's figures at that commit). On a
@@ -41,6 +47,7 @@ from mhdscram.engine import BASE_CASE, DESIGN, engine_function  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 DESIGN_FILE = ROOT / "designs" / "thesis_base_case.yaml"
+REAL_DESIGN_FILE = ROOT / "designs" / "seeded_power_m10.yaml"
 BEFORE = {
     "optimise, fresh process, warm cache": "35 s (no cache)",
     "optimise, fresh process, empty cache": "35 s",
@@ -51,6 +58,10 @@ BEFORE = {
     "worker warm start (import + first evaluate)": "3.0 s",
     "evaluate at a new Mach number": "120 ms",
     "figures command, warm": "-",
+    "real physics: optimise, fresh process, empty cache": "299 s",
+    "real physics: optimise, fresh process, warm cache": "6.8-10.5 s",
+    "real physics: figures --real-physics, warm": "176 s",
+    "real physics: cache size after these rows [MB]": "168 MB",
 }
 START = {
     "warm evaluate": "4.1-5.1 ms",
@@ -68,7 +79,13 @@ TARGETS = {
     "worker warm start (import + first evaluate)": 1.0,
     "evaluate at a new Mach number": 10e-3,
     "figures command, warm": 5.0,
+    "real physics: optimise, fresh process, empty cache": 60.0,
+    "real physics: optimise, fresh process, warm cache": 3.0,
+    "real physics: figures --real-physics, warm": 120.0,
+    "real physics: cache size after these rows [MB]": 300.0,
 }
+"""The real-physics "before" column: the issue's measurements (the cache size: the three
+entries the seeded design's optimisation left at e0d02ca, 23.7 + 23.6 + 120.5 MB)."""
 
 
 def median_time(fn, repeat):
@@ -110,6 +127,24 @@ def fresh_process(args, rows):
             figures = ["mhdscram", "figures", "-o", str(Path(folder) / "figures")]
             wall(figures, env, folder)
             rows["figures command, warm"] = wall(figures, env, folder)
+
+
+def real_physics(args, rows):
+    """Issue 23's real-physics figures, fresh processes, a private cache directory."""
+    with tempfile.TemporaryDirectory() as folder:
+        env = {**os.environ, cache.ENV_DIR: str(Path(folder) / "cache")}
+        env.pop(cache.ENV_SWITCH, None)
+        optimise = ["mhdscram", "optimise", str(REAL_DESIGN_FILE), "-o", str(Path(folder) / "o")]
+        rows["real physics: optimise, fresh process, empty cache"] = wall(optimise, env, folder)
+        rows["real physics: optimise, fresh process, warm cache"] = statistics.median(
+            wall(optimise, env, folder) for _ in range(3))
+        if not args.skip_figures:
+            figures = ["mhdscram", "figures", "--real-physics", "-o", str(Path(folder) / "f")]
+            wall(figures, env, folder)
+            rows["real physics: figures --real-physics, warm"] = wall(figures, env, folder)
+        entries = (Path(folder) / "cache").glob(f"*{cache.SUFFIX}")
+        rows["real physics: cache size after these rows [MB]"] = sum(
+            p.stat().st_size for p in entries) / 1e6
 
 
 SIDE_BY_SIDE = """
@@ -200,12 +235,16 @@ def main(argv=None):
     parser.add_argument("--skip-cold", action="store_true",
                         help="skip the empty-cache optimisation (it compiles everything)")
     parser.add_argument("--skip-figures", action="store_true")
+    parser.add_argument("--skip-real-physics", action="store_true",
+                        help="skip issue 23's real-physics rows (minutes with an empty cache)")
     parser.add_argument("--before", metavar="DIR", help="tree of an earlier commit to compare")
     args = parser.parse_args(argv)
 
     reference = median_time(lambda: reference_march.run(8.0), 3)
     rows: dict = {}
     fresh_process(args, rows)
+    if not args.skip_real_physics:
+        real_physics(args, rows)
     in_process(args, rows)
     print(f"{'figure':<46}{'before':>18}{'080d95a':>12}{'now':>12}{'target':>10}  met")
     for name, target in TARGETS.items():
@@ -213,6 +252,7 @@ def main(argv=None):
             continue
         value = rows[name]
         unit, scale = ("ms", 1e3) if target < 0.1 else ("s", 1.0)
+        unit = "MB" if name.endswith("[MB]") else unit
         print(f"{name:<46}{BEFORE[name]:>18}{START.get(name, ''):>12}{value * scale:>9.2f} {unit:<2}"
               f"{target * scale:>7.3g} {unit:<2} {'yes' if value <= target else 'NO'}")
     warm = rows["warm evaluate"]
