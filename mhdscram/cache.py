@@ -210,8 +210,18 @@ def build_directory() -> str:
     return _BUILD[str(root)]
 
 
-def jit_options() -> dict:
-    """CasADi options that compile a function to C and embed the machine code when saved.
+LARGE_FUNCTION = 8000
+"""Instructions above which a compiled function is differentiated one direction at a time
+(CasADi's ``max_num_dir`` = 1): its derivative in k directions is then k calls of the
+one-direction derivative, compiled once, instead of k times its code in a new compile.
+The real-physics steps hold 12900-28200 instructions (the equilibrium's Newton steps at
+every Runge-Kutta stage), the thesis' 1000-3800 (docs/performance.md, "Real physics")."""
+
+
+def jit_options(instructions: int = 0) -> dict:
+    """CasADi options that compile a function of ``instructions`` instructions to C and
+    embed the machine code when saved; above :data:`LARGE_FUNCTION` its derivatives go
+    one direction at a time.
 
     Empty (the virtual machine) when no C compiler is on PATH.
     """
@@ -220,9 +230,12 @@ def jit_options() -> dict:
         return {}
     jit = {"compiler": path, "flags": list(COMPILER_FLAGS), "verbose": False,
            "directory": build_directory()}
-    return {"jit": True, "compiler": "shell", "jit_cleanup": True, "jit_serialize": "embed",
-            "jit_options": jit,
-            "der_options": {"jit_options": {**jit, "flags": list(DERIVATIVE_FLAGS)}}}
+    options = {"jit": True, "compiler": "shell", "jit_cleanup": True, "jit_serialize": "embed",
+               "jit_options": jit,
+               "der_options": {"jit_options": {**jit, "flags": list(DERIVATIVE_FLAGS)}}}
+    if instructions > LARGE_FUNCTION:
+        options["max_num_dir"] = 1
+    return options
 
 
 NOT_MODEL = ("studies", "cli.py", "plots.py", "report.py", "__main__.py")

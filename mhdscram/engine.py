@@ -392,25 +392,6 @@ def engine_function(mach=None, config: EngineConfig = EngineConfig()) -> ca.Func
                             lambda: _bound(float(mach), config))
 
 
-def derivative_directions(config: EngineConfig) -> int | None:
-    """Directions of one forward-derivative sweep that an NLP should ask of this
-    configuration's engine (CasADi's ``max_num_dir``), None for CasADi's own choice.
-
-    One for the real-physics models (equilibrium chemistry or a seeded plasma in the
-    marching steps): each marching step's derivative in one direction is compiled anyway
-    (the thermal balance's implicit derivative needs it), and a Jacobian in k directions
-    taken as k such sweeps compiles nothing more. CasADi's choice (all the design
-    variables in one sweep, plus a reverse sweep) would compile the steps' k-direction
-    and reverse derivatives, whose generated C holds the equilibrium's Newton steps at
-    every stage once per direction: with five variables the seeded generator's 5.9 MB,
-    the larger part of the first optimisation's build (docs/performance.md). The thesis
-    models keep CasADi's choice: their steps compile in seconds, and one sweep of every
-    direction runs faster."""
-    real = config.chemistry.equilibrium or isinstance(config.conductivity_model,
-                                                      SeededConductivity)
-    return 1 if real else None
-
-
 def packed_engine_function(config: EngineConfig = EngineConfig(),
                            rounds: int = BALANCE_ROUNDS):
     """(function, output names, offsets): the general engine (its balance in ``rounds``
@@ -427,5 +408,5 @@ def packed_engine_function(config: EngineConfig = EngineConfig(),
 
 
 __all__ = ["BASE_CASE", "DESIGN", "FORCES", "INPUTS", "Flowpath", "PROFILE_FIELDS", "STATIONS",
-           "derivative_directions", "engine_function", "flowpath", "hot_section", "inlet_for", "outputs",
+           "engine_function", "flowpath", "hot_section", "inlet_for", "outputs",
            "packed_engine_function"]

@@ -378,3 +378,33 @@ def test_the_progress_bar_counts_against_the_estimate_and_ends_with_its_parent()
     drawn = bar.stderr.read()
     assert bar.wait(timeout=30) == 0
     assert b"building engine: 1 of about 40 s (measured here before)" in drawn
+
+
+@needs_compiler
+def test_a_large_function_is_differentiated_one_direction_at_a_time(tmp_path, monkeypatch):
+    """Above cache.LARGE_FUNCTION instructions (lowered here so that a small function
+    counts), a derivative in five directions is five calls of the compiled one-direction
+    derivative: nothing of five directions is compiled, and the Jacobian is exact."""
+    log = tmp_path / "compiled.log"
+    bin_dir = tmp_path / "bin"
+    bin_dir.mkdir()
+    (bin_dir / "gcc").write_text(
+        "#!/bin/sh\nfor a in \"$@\"; do case \"$a\" in *.c) "
+        f"grep -o 'int [a-z0-9_]*big(' \"$a\" >> {log};; esac; done\n"
+        f"exec {cache.compiler()} \"$@\"\n")
+    (bin_dir / "gcc").chmod(0o755)
+    monkeypatch.setenv("PATH", f"{bin_dir}{os.pathsep}{os.environ['PATH']}")
+    monkeypatch.setenv("MHDSCRAM_CACHE_DIR", str(tmp_path / "cache"))
+    x = ca.SX.sym("x", 5)
+    plain = ca.Function("big", [x], [ca.sin(x) * ca.exp(x[0]) + x[1] * x[4] ** 2])
+    assert "max_num_dir" not in cache.jit_options(plain.n_instructions())
+    monkeypatch.setattr(cache, "LARGE_FUNCTION", 5)
+    big = ca.Function("big", [x], [plain(x)], cache.jit_options(plain.n_instructions()))
+    at = [0.3, -0.2, 0.5, 1.1, 0.7]
+    z = ca.MX.sym("z", 5)  # as an engine calls a step: inside an MX graph, in a mapaccum
+    marched = big.mapaccum("marched", 2, [0], [0], {"base": 2})(z)
+    jacobian = np.array(ca.Function("jacobian", [z], [ca.jacobian(marched[:, 0], z)])(at))
+    exact = np.array(ca.Function("j", [x], [ca.jacobian(plain(x), x)])(at))
+    assert jacobian == pytest.approx(exact, rel=1e-14, abs=1e-15)  # same operations
+    compiled = set(log.read_text().split())
+    assert "fwd1_big(" in compiled and not any(c.startswith("fwd5") for c in compiled)

@@ -57,7 +57,7 @@ from .. import cache
 from .. import numerics as nx
 from ..analysis import EngineResult, evaluate
 from ..config import EngineConfig
-from ..engine import derivative_directions, engine_function
+from ..engine import engine_function
 from ..errors import InputError, MhdscramError
 from ..registry import BASE_CASE, DESIGN, INPUTS, OUTPUTS, PATH_CONSTRAINTS, reference
 from .problem import Bound, MultiPointProblem, Problem, ProblemError, per_point, resolve_callable
@@ -306,7 +306,7 @@ def _build(problem: MultiPointProblem, objective, items, config: EngineConfig) -
     solver = cache.persistent_function(  # compiled once per machine, not per process
         "nlp", (_structure_key(problem, objective, items, config), goal_scale, scales),
         lambda: ipopt("design", {"x": ca.vertcat(x, t), "p": p, "f": t, "g": g},
-                      problem.max_iter, problem.tolerance, derivative_directions(config)))
+                      problem.max_iter, problem.tolerance))
     start = ca.Function("epigraph_start", [x, p], [ca.mmax(ca.vertcat(*epigraph))])
     return Nlp(solver, probe, start, kinds, scales,
                [[r.numel() for r in point] for point in rows], goal_scale, fixed_names)
@@ -325,8 +325,7 @@ def _rows(item, value, config: EngineConfig):
     return ca.vertcat(ca.mmin(value), ca.mmax(value))
 
 
-def ipopt(name: str, nlp: dict, max_iter: int, tolerance: float,
-          directions: int | None = None) -> ca.Function:
+def ipopt(name: str, nlp: dict, max_iter: int, tolerance: float) -> ca.Function:
     """IPOPT as every mhdscram NLP uses it: L-BFGS Hessian, silent, the problem's limits.
 
     Only the derivatives IPOPT uses are built: the constraint Jacobian (forward mode, a
@@ -334,16 +333,11 @@ def ipopt(name: str, nlp: dict, max_iter: int, tolerance: float,
     gradient of the Lagrangian in the parameters (reverse mode through every march, to
     report the multipliers ``lam_p``, which nothing here reads): with an empty cache its
     compile cost 10 of the 26 s of a first ``mhdscram optimise`` (docs/performance.md).
-    ``directions``: at most this many directions per derivative sweep
-    (:func:`mhdscram.engine.derivative_directions`; None: CasADi's choice).
     """
-    options = {
+    return ca.nlpsol(name, "ipopt", nlp, {
         "ipopt.hessian_approximation": "limited-memory", "ipopt.print_level": 0,
         "ipopt.max_iter": max_iter, "ipopt.tol": tolerance, "ipopt.sb": "yes",
-        "print_time": False, "calc_lam_p": False, "no_nlp_grad": True}
-    if directions is not None:
-        options["common_options"] = {"max_num_dir": directions}
-    return ca.nlpsol(name, "ipopt", nlp, options)
+        "print_time": False, "calc_lam_p": False, "no_nlp_grad": True})
 
 
 def built_nlp(problem, objective=None, constraints=(), config: EngineConfig | None = None):

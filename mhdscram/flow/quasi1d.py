@@ -178,8 +178,8 @@ def compiler_available() -> bool:
     return cache.compiler() is not None
 
 
-def _jit_options(compile_step: bool) -> dict:
-    return cache.jit_options() if compile_step else {}
+def _jit_options(compile_step: bool, step: ca.Function) -> dict:
+    return cache.jit_options(step.n_instructions()) if compile_step else {}
 
 
 def _rk4_step(name, rhs, n_param, sonic_floor, compile_step=False):
@@ -198,11 +198,12 @@ def _rk4_step(name, rhs, n_param, sonic_floor, compile_step=False):
     # (cp in gamma, in dh/dT, in the wall heat, ...); the C compiler merges repeated
     # arithmetic itself but not repeated sin, atan, sqrt, which the plume match is full of
     y_next = ca.cse(y + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4))
+    plain = ca.Function(f"{name}_rk4", [y, h, p], [y_next])
     try:
-        return ca.Function(f"{name}_rk4", [y, h, p], [y_next], _jit_options(compile_step))
+        return ca.Function(f"{name}_rk4", [y, h, p], [y_next], _jit_options(compile_step, plain))
     except RuntimeError:  # the compiler failed (or a Ctrl-C stopped it): the virtual
         cache.note_failed_compile()  # machine gives the same numbers; nothing is stored
-        return ca.Function(f"{name}_rk4", [y, h, p], [y_next])
+        return plain
 
 
 class March:
