@@ -372,8 +372,9 @@ def cmd_optimise(args) -> int:
                         args.force)
     several = isinstance(problem, MultiPointProblem)
     machs = problem.machs if several else (problem.mach,)
-    print(f"optimising {problem.name} at M {', '.join(f'{m:g}' for m in machs)} "
-          f"({_build_note(problem.config(), len(machs))})...", flush=True)
+    print(f"optimising {problem.name} at M {', '.join(f'{m:g}' for m in machs)} (a problem's "
+          "first solve on this machine compiles its functions, with a progress bar)...",
+          flush=True)
     result = optimise_multipoint(problem) if several else optimise(problem)
     _raise_if_interrupted()
     config = problem.config()
@@ -382,17 +383,6 @@ def cmd_optimise(args) -> int:
     if written:
         print("\nwrote " + ", ".join(str(w) for w in written))
     return solve_exit_code(result, args.command)
-
-
-def _build_note(config: EngineConfig, points: int) -> str:
-    """What the first solve's build costs: about 10 s a point with the thesis' models, far
-    more with a real-physics model (docs/performance.md), nothing once cached."""
-    thesis = EngineConfig(enthalpy=config.enthalpy)
-    if all(getattr(config, slot) == getattr(thesis, slot) for slot in MODEL_SLOTS):
-        return (f"the first solve of a problem builds its derivatives, about "
-                f"{10 * points + 10} s")
-    return ("the first solve with real-physics models builds its derivatives: minutes, "
-            "unless they are in the cache")
 
 
 def cmd_sweep(args) -> int:
@@ -461,7 +451,8 @@ def cmd_front(args) -> int:
     out = output_folder(args.output, Path("results") / f"front-m{args.mach:g}", "front",
                         problem.name, args.force)
     print(f"tracing the Isp / electric power front at M{args.mach:g} ({args.points} points; "
-          "the first solve builds the derivatives, about 20 s)...", flush=True)
+          "the first solve on this machine compiles the functions, with a progress bar)...",
+          flush=True)
     result = trade_off_front(problem, args.points)
     _raise_if_interrupted()
     result.write_csv(out / "front.csv")

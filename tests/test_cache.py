@@ -343,3 +343,68 @@ def test_a_thousand_mach_numbers_leave_memory_flat():
     for mach in machs[20:]:
         visit(mach)
     assert _rss_mb() - before < 50.0
+
+
+# --- progress of long builds ------------------------------------------------------------
+
+def test_a_build_time_is_measured_and_offered_as_the_next_estimate(private_cache):
+    """The estimate is this machine's measurement: the same function's (an earlier model
+    version), else the same role's with the same physics; none before any build."""
+    import time
+
+    config = EngineConfig()
+    assert cache.expected_seconds("slow", config) is None
+
+    def slow():
+        time.sleep(0.3)
+        return _tiny(1.0)
+
+    cache.persistent_function("slow", config, slow)
+    measured = cache.expected_seconds("slow", config)
+    assert 0.3 <= measured < 60
+    assert cache.expected_seconds("slow", (config, "another NLP")) == measured  # same physics
+    assert cache.expected_seconds("slow", "no configuration") is None
+
+
+def test_the_progress_bar_counts_against_the_estimate_and_ends_with_its_parent():
+    """The bar's process (a CasADi build holds the interpreter lock, so a thread could not
+    draw) shows seconds against the estimate and ends when its parent's pipe closes."""
+    import time
+
+    bar = subprocess.Popen([sys.executable, "-c", cache._PROGRESS, "building engine", "40"],
+                           stdin=subprocess.PIPE, stderr=subprocess.PIPE)
+    time.sleep(2.5)
+    bar.stdin.close()  # what the parent's exit does
+    drawn = bar.stderr.read()
+    assert bar.wait(timeout=30) == 0
+    assert b"building engine: 1 of about 40 s (measured here before)" in drawn
+
+
+@needs_compiler
+def test_a_large_function_is_differentiated_one_direction_at_a_time(tmp_path, monkeypatch):
+    """Above cache.LARGE_FUNCTION instructions (lowered here so that a small function
+    counts), a derivative in five directions is five calls of the compiled one-direction
+    derivative: nothing of five directions is compiled, and the Jacobian is exact."""
+    log = tmp_path / "compiled.log"
+    bin_dir = tmp_path / "bin"
+    bin_dir.mkdir()
+    (bin_dir / "gcc").write_text(
+        "#!/bin/sh\nfor a in \"$@\"; do case \"$a\" in *.c) "
+        f"grep -o 'int [a-z0-9_]*big(' \"$a\" >> {log};; esac; done\n"
+        f"exec {cache.compiler()} \"$@\"\n")
+    (bin_dir / "gcc").chmod(0o755)
+    monkeypatch.setenv("PATH", f"{bin_dir}{os.pathsep}{os.environ['PATH']}")
+    monkeypatch.setenv("MHDSCRAM_CACHE_DIR", str(tmp_path / "cache"))
+    x = ca.SX.sym("x", 5)
+    plain = ca.Function("big", [x], [ca.sin(x) * ca.exp(x[0]) + x[1] * x[4] ** 2])
+    assert "max_num_dir" not in cache.jit_options(plain.n_instructions())
+    monkeypatch.setattr(cache, "LARGE_FUNCTION", 5)
+    big = ca.Function("big", [x], [plain(x)], cache.jit_options(plain.n_instructions()))
+    at = [0.3, -0.2, 0.5, 1.1, 0.7]
+    z = ca.MX.sym("z", 5)  # as an engine calls a step: inside an MX graph, in a mapaccum
+    marched = big.mapaccum("marched", 2, [0], [0], {"base": 2})(z)
+    jacobian = np.array(ca.Function("jacobian", [z], [ca.jacobian(marched[:, 0], z)])(at))
+    exact = np.array(ca.Function("j", [x], [ca.jacobian(plain(x), x)])(at))
+    assert jacobian == pytest.approx(exact, rel=1e-14, abs=1e-15)  # same operations
+    compiled = set(log.read_text().split())
+    assert "fwd1_big(" in compiled and not any(c.startswith("fwd5") for c in compiled)
