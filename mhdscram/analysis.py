@@ -53,6 +53,10 @@ class EngineResult:
     ``max_hall_field`` and ``max_faraday_field`` [V/m] over every generator station;
     magnet: ``magnet_stored_energy`` [J] and ``magnet_mass`` [kg] (None unless
     ``EngineConfig.magnet_specific_stored_energy`` is set).
+    ``generator_profiles``: numpy rows over the generator's stations
+    (:data:`mhdscram.engine.GENERATOR_PROFILES`: x, channel height, sigma, beta, J, E, the
+    delivered power density, the load voltage E_y h, the axial current J_x A and the
+    electrode drop).
     """
 
     mach: float
@@ -105,16 +109,19 @@ class EngineResult:
     forces: dict = field(repr=False)
     profiles: dict = field(repr=False)
     options: dict = field(repr=False)
+    generator_profiles: dict = field(repr=False, default_factory=dict)
 
     def to_dict(self) -> dict:
         """Plain JSON-ready data (floats, lists, dicts)."""
         data = asdict(self)
-        data["profiles"] = {k: [float(v) for v in arr] for k, arr in self.profiles.items()}
+        for name in ("profiles", "generator_profiles"):
+            data[name] = {k: [float(v) for v in arr] for k, arr in getattr(self, name).items()}
         return data
 
 
 SCALARS = tuple(f for f in EngineResult.__dataclass_fields__
-                if f not in ("mach", "mhd", "stations", "forces", "profiles", "options")
+                if f not in ("mach", "mhd", "stations", "forces", "profiles", "options",
+                             "generator_profiles")
                 and f not in DESIGN)
 """The scalar outputs (the output registry's names, in its order)."""
 
@@ -389,6 +396,8 @@ def _result(mach, design, mhd, out, config: EngineConfig) -> EngineResult:
     stations = {s: {f: out[f"{s}.{f}"] for f in eng.STATION_FIELDS} for s in eng.STATIONS}
     forces = {name: out[f"force_{name}"] for name in eng.FORCES}
     profiles = {name: np.asarray(out[f"profile.{name}"]) for name in eng.PROFILE_FIELDS}
+    generator_profiles = {name: np.asarray(out[f"generator_profile.{name}"]).ravel()
+                          for name in eng.GENERATOR_PROFILES}
     geo = _geometry(config, design)
     options = {"enthalpy": config.enthalpy, "formulation": config.formulation,
                "lengths": [geo.combustor_length, geo.combustor_length + geo.generator_length,
@@ -398,4 +407,5 @@ def _result(mach, design, mhd, out, config: EngineConfig) -> EngineResult:
                          "nozzle_closed": config.nozzle_closed_steps,
                          "nozzle_open": config.nozzle_open_steps}}
     return EngineResult(mach=mach, mhd=mhd, **design, **{k: out.get(k) for k in SCALARS},
-                        stations=stations, forces=forces, profiles=profiles, options=options)
+                        stations=stations, forces=forces, profiles=profiles, options=options,
+                        generator_profiles=generator_profiles)

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field, fields, replace
 from typing import Literal
 
 from .components.models import (CHEMISTRY_MODELS, CONDUCTIVITY_MODELS, ELECTRODES,
                                 ConstantConductivity, FrozenChemistry, SeededConductivity,
                                 SegmentedFaraday)
+from .components.electrode_losses import LOSS_MODELS, loss_model
 from .flow.quasi1d import CHOKED_MARGIN, SonicFloor
 from .gas.equilibrium import SEEDS
 from .gas.fuel import Fuel
@@ -69,6 +71,25 @@ class EngineConfig:
         ``ConstantConductivity(mu_e)``. None (default): the model's own (0 in the thesis).
         Not with the seeded plasma, which computes beta from the local gas.
 
+    Electrode losses (:mod:`mhdscram.components.electrode_losses`)
+    -------------------------------------------------------------
+    electrode_losses : ``"none"`` (default: ideal electrodes, the thesis), ``"sheath"``
+        (a fixed anode-plus-cathode drop) or ``"boundary_layer"`` (the sheath drop plus
+        the resistance of both electrode walls' thermal boundary layers, the walls at
+        ``generator_wall_temperature``, the one number of the wall heat and the layers).
+    electrode_sheath_drop : float or None
+        Anode-plus-cathode sheath drop V_d [V] per electrode pair (>= 0); no default
+        (typically 50-200 V in combustion MHD, docs/model-notes.md): needed by
+        ``"sheath"`` and ``"boundary_layer"``.
+    electrode_boundary_layer_thickness : float or None
+        Thickness of each electrode boundary layer [m]; None (default): the turbulent
+        correlation grown from the combustor entry.
+    electrode_layer_nodes : int
+        Gauss-Legendre points of the layer's resistance quadrature (>= 4).
+    electrode_drop_softness : float
+        Smooth only: softness [V] of the clip at zero of the voltage that drives the current
+        through the sheaths (a sheath passes no current against its drop).
+
     Magnet (:mod:`mhdscram.components.magnet`)
     ------------------------------------------
     magnet_volume_factor : float
@@ -97,6 +118,11 @@ class EngineConfig:
     hall_parameter_per_tesla: float | None = None
     magnet_volume_factor: float = 1.0
     magnet_specific_stored_energy: float | None = None
+    electrode_losses: Literal["none", "sheath", "boundary_layer"] = "none"
+    electrode_sheath_drop: float | None = None
+    electrode_boundary_layer_thickness: float | None = None
+    electrode_layer_nodes: int = 12
+    electrode_drop_softness: float = 1.0
 
     # combustor (section 4.3)
     combustor_friction_coefficient: float = 0.007
@@ -151,7 +177,8 @@ class EngineConfig:
             if f.name.endswith("_steps") and not (isinstance(value, int) and value >= 4):
                 raise ValueError(f"{f.name} must be an integer >= 4, got {value!r}")
         for name in ("cp_blend_width", "wall_heat_softness", "cooling_softness", "sonic_floor",
-                     "chemical_time", "burn_rate_coefficient", "choke_step_deg"):
+                     "chemical_time", "burn_rate_coefficient", "choke_step_deg",
+                     "electrode_drop_softness"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"{name} must be positive, got {getattr(self, name)}")
         if self.choked_margin is not None and not self.choked_margin > 0:
@@ -159,10 +186,45 @@ class EngineConfig:
         if not self.magnet_volume_factor >= 1.0:
             raise ValueError(f"magnet_volume_factor must be at least 1, got "
                              f"{self.magnet_volume_factor!r}")
+        self._check_electrode_losses()
         if self.magnet_specific_stored_energy is not None and \
                 not self.magnet_specific_stored_energy > 0:
             raise ValueError("magnet_specific_stored_energy must be positive [J/kg], got "
                              f"{self.magnet_specific_stored_energy!r}")
+
+    def _check_electrode_losses(self):
+        if self.electrode_losses not in LOSS_MODELS:
+            raise ValueError(f"electrode_losses must be one of {', '.join(map(repr, LOSS_MODELS))}"
+                             f", not {self.electrode_losses!r}")
+        drop = self.electrode_sheath_drop
+        if self.electrode_losses != "none" and drop is None:
+            raise ValueError(f"electrode_losses={self.electrode_losses!r} needs "
+                             "electrode_sheath_drop [V] (no default: typically 50-200 V)")
+        if drop is not None and not 0.0 <= drop < math.inf:
+            raise ValueError(f"electrode_sheath_drop must be a finite number >= 0 [V], got "
+                             f"{drop!r}")
+        thickness = self.electrode_boundary_layer_thickness
+        if thickness is not None and not 0.0 < thickness < math.inf:
+            raise ValueError("electrode_boundary_layer_thickness must be positive [m], got "
+                             f"{thickness!r}")
+        if not (isinstance(self.electrode_layer_nodes, int) and self.electrode_layer_nodes >= 4):
+            raise ValueError(f"electrode_layer_nodes must be an integer >= 4, got "
+                             f"{self.electrode_layer_nodes!r}")
+
+    @property
+    def electrode_wall_temperature(self) -> float:
+        """The electrode walls' temperature [K]: ``generator_wall_temperature``, the one
+        number of the generator's wall heat and of its electrode boundary layers."""
+        return self.generator_wall_temperature
+
+    @property
+    def electrode_loss_model(self):
+        """The :mod:`~mhdscram.components.electrode_losses` model of ``electrode_losses``."""
+        return loss_model(self.electrode_losses, sheath_drop=self.electrode_sheath_drop,
+                          wall_temperature=self.electrode_wall_temperature,
+                          thickness=self.electrode_boundary_layer_thickness,
+                          nodes=self.electrode_layer_nodes,
+                          softness=self.electrode_drop_softness if self.smooth else None)
 
     @property
     def sonic_guard(self) -> SonicFloor | None:

@@ -26,7 +26,7 @@ from .flow.atmosphere import FlightCondition, flight_condition
 from .components.combustor import combustor
 from .components.cooling import CoolingResult, cooling_cascade
 from .components.duct import DuctResult, SeededGas
-from .components.generator import generator
+from .components.generator import generator, station_state
 from .components.inlet import InletResult, inlet
 from .components.magnet import generator_channel_volume, magnet_mass, magnet_stored_energy
 from .components.mixer import MixerResult, mix
@@ -121,7 +121,8 @@ def hot_section(entry: FlowState, air_flow, design: dict, fuel_total_temperature
                     magnetic_field=design["magnetic_field"], load_factor=design["load_factor"],
                     conductivity=design["conductivity"], angle=theta_m,
                     length=design["generator_length"], config=config,
-                    steps=_at_most(config.generator_steps, march_steps))
+                    steps=_at_most(config.generator_steps, march_steps),
+                    upstream_length=design["combustor_length"])
     cooling = cooling_cascade(
         -mixed.mass_flow * gen.integral("wall_heat"), -mixed.mass_flow * burner.integral("wall_heat"),
         mixed.fuel_flow, fuel=config.fuel,
@@ -281,22 +282,42 @@ def outputs(path: Flowpath, config: EngineConfig) -> dict:
     return out
 
 
+GENERATOR_PROFILES = ("x", "channel_height", "conductivity", "hall_parameter", "j_x", "j_y",
+                      "e_x", "e_y", "power_density", "faraday_voltage", "hall_current",
+                      "electrode_drop")
+"""Rows of ``EngineResult.generator_profiles`` at every generator station: x from the
+generator entry [m], channel height [m], sigma [S/m], beta, the core's J_x and the
+electrode current density J_y [A/m^2], E_x and the load's E_y [V/m], the delivered power
+density -J.E [W/m^3], the load voltage E_y h [V], the axial current J_x h_core w [A] and
+the electrode drop (sheaths and layers) [V]."""
+
+
 def _electrodynamics(path: Flowpath, gen: FlowState, config: EngineConfig) -> dict:
     """Rows at every generator station (``gen``, the profile states) from the march's own
-    conductivity and electrode models, and their extremes: the Hall parameter beta, the
-    Faraday-wall current density -J_y [A/m^2], the axial (Hall) field -E_x and the
-    transverse (Faraday) field E_y [V/m], each >= 0 in a generator."""
+    conductivity, electrode-loss and electrode models (:data:`GENERATOR_PROFILES` as
+    ``generator_profile.<name>``), and the path rows with their extremes: the Hall
+    parameter beta, the Faraday-wall current density -J_y [A/m^2], the axial (Hall) field
+    -E_x and the transverse (Faraday) field E_y [V/m], each >= 0 in a generator."""
     design = path.design
-    field = design["magnetic_field"]
-    sigma, beta = config.conductivity_model.transport(gen.gas, gen.pressure, gen.temperature,
-                                                      design["conductivity"], field)
-    s = config.electrodes.state(gen.velocity, gen.gas.density(gen.pressure, gen.temperature),
-                                sigma, beta, field, design["load_factor"])
+    x = path.generator.row("x")
+    height = gen.area / config.geometry.width
+    sigma, beta, s = station_state(
+        config, gen.gas, velocity=gen.velocity, temperature=gen.temperature,
+        pressure=gen.pressure, area=gen.area, run_length=design["combustor_length"] + x,
+        conductivity=design["conductivity"], magnetic_field=design["magnetic_field"],
+        load_factor=design["load_factor"])
     like = 0.0 * gen.temperature  # a model may give a station-independent value: broadcast it
     rows = {"hall_parameter": beta, "electrode_current_density": s.electrode_current_density,
             "hall_field": -s.e_x, "faraday_field": s.e_y}
     out = {f"generator.{name}": value + like for name, value in rows.items()}
     out.update({f"max_{name}": nx.vmax(out[f"generator.{name}"]) for name in rows})
+    profile = {"x": x, "channel_height": height, "conductivity": sigma, "hall_parameter": beta,
+               "j_x": s.j_x, "j_y": s.j_y, "e_x": s.e_x, "e_y": s.e_y,
+               "power_density": s.delivered_power, "faraday_voltage": s.e_y * height,
+               "hall_current": s.j_x * s.core_fraction * gen.area,
+               "electrode_drop": s.electrode_drop}
+    out.update({f"generator_profile.{name}": profile[name] + like
+                for name in GENERATOR_PROFILES})
     return out
 
 

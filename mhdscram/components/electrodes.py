@@ -42,6 +42,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .. import numerics as nx
 from ..errors import InputError
 
 
@@ -62,11 +63,22 @@ class ElectrodeState:
     velocity: object
     magnetic_field: object
     conductivity: object
+    core_fraction: object = 1.0
+    """h_core / h: the share of the channel height the core (and its Hall current) fills."""
+    layer_heat: object = 0.0
+    """Joule heat of the two electrode boundary layers per unit channel volume [W/m^3]."""
+    sheath_heat: object = 0.0
+    """Power dissipated in the anode and cathode sheaths per unit channel volume [W/m^3]."""
+    electrode_drop: object = 0.0
+    """Voltage lost between the core and the load [V]: the sheaths plus both layers."""
 
     @property
     def delivered_power(self):
-        """-J.E [W/m^3]: electrical power to the load per unit volume (>= 0 in a generator)."""
-        return -(self.j_x * self.e_x + self.j_y * self.e_y)
+        """-J.E [W/m^3]: electrical power to the load per unit volume (>= 0 in a generator).
+
+        With electrode losses E_y is the load's field V / h and the Hall current flows in
+        the core only (:func:`lossy_state`)."""
+        return -(self.j_x * self.e_x * self.core_fraction + self.j_y * self.e_y)
 
     @property
     def lorentz_force(self):
@@ -80,8 +92,14 @@ class ElectrodeState:
 
     @property
     def joule_heat(self):
-        """|J|^2 / sigma [W/m^3]: Ohmic dissipation, left in the gas."""
-        return (self.j_x**2 + self.j_y**2) / self.conductivity
+        """|J|^2 / sigma [W/m^3] (times the core's share of the height): the core's Ohmic
+        dissipation, left in the gas."""
+        return (self.j_x**2 + self.j_y**2) / self.conductivity * self.core_fraction
+
+    @property
+    def dissipation(self):
+        """Every Joule term [W/m^3]: core, layers and sheaths (all left in the gas)."""
+        return self.joule_heat + self.layer_heat + self.sheath_heat
 
     @property
     def electrode_current_density(self):
@@ -133,6 +151,102 @@ def hall(*, conductivity, hall_parameter, velocity, magnetic_field, load_factor)
     return _state(e_x, 0.0, conductivity, hall_parameter, velocity, magnetic_field)
 
 
+@dataclass(frozen=True, eq=False)
+class ElectrodeDrops:
+    """The electrode walls' part of the Faraday circuit at one station
+    (:mod:`~mhdscram.components.electrode_losses`).
+
+    Attributes
+    ----------
+    sheath : anode plus cathode sheath drop V_d [V] (>= 0, against the current)
+    layer_resistance : R'' = integral of dy / sigma through ONE electrode boundary layer
+        [ohm m^2]
+    layer_thickness : delta of one layer [m] (the core is h - 2 delta high)
+    softness : None (exact) or the softness [V] of the smooth clip of the driving voltage at
+        zero (:func:`circuit_state`)
+    """
+
+    sheath: object = 0.0
+    layer_resistance: object = 0.0
+    layer_thickness: object = 0.0
+    softness: float | None = None
+
+
+def circuit_state(*, conductivity, hall_parameter, velocity, magnetic_field, height,
+                  drops: ElectrodeDrops, voltage, axial_current=None, axial_field=None):
+    """The station's state with electrode drops, for the Faraday load voltage V = ``voltage``
+    [V] and one axial condition: the core's ``axial_current`` J_x [A/m^2] or its
+    ``axial_field`` E_x [V/m] (exactly one given).
+
+    Along y the core (height h_c = h - 2 delta, the flow's u and B, Ohm's law above), two
+    boundary layers (thickness delta, the same u and so the EMF u B delta; a scalar
+    conductivity, so no Hall current in them; each of area resistance R'') and the sheaths
+    (V_d against the current) are in series with the load (docs/model-notes.md, "Electrode
+    losses"). J_y is the same through all of them, and
+
+        E_core h_c = V + V_s - 2 R'' J_y - 2 u B delta,    V_s = V_d while current flows.
+
+    With the core's Ohm's law J_y = a + b E_core (J_x given: a = beta J_x - sigma u B,
+    b = sigma; E_x given: a = s (beta E_x - u B), b = s = sigma / (1 + beta^2)) this is
+    linear in J_y:
+
+        J_y = -(b / h_c) D / (1 + 2 b R'' / h_c),    D = -a h_c / b + 2 u B delta - V - V_d,
+
+    D the voltage left to drive the current; for a segmented channel (J_x = 0)
+    J_y = -(u B h - V - V_d) / (h_c / sigma + 2 R''): core and layers in series. A sheath
+    passes no current against its drop (a generator's J_y <= 0): D is clipped at zero,
+    exactly or, with ``drops.softness`` [V], smoothly; where it is clipped the sheaths hold
+    V_s < V_d. The load's field is E_y = V / h. Per unit channel volume: the layers
+    dissipate 2 R'' J_y^2 / h, the sheaths -J_y V_s / h, the core |J|^2 / sigma h_c / h,
+    and -u J_y B = -J.E + all three (the energy identity).
+    """
+    core = height - 2.0 * drops.layer_thickness
+    emf = velocity * magnetic_field
+    if axial_field is None:
+        a = hall_parameter * axial_current - conductivity * emf
+        b = conductivity
+    else:
+        b = conductivity / (1.0 + hall_parameter**2)
+        a = b * (hall_parameter * axial_field - emf)
+    layers_emf = 2.0 * emf * drops.layer_thickness
+    driving = -a * core / b + layers_emf - voltage - drops.sheath
+    driving = (nx.fmax(driving, 0.0) if drops.softness is None
+               else nx.smooth_max(driving, 0.0, drops.softness))
+    j_y = -(b / core) * driving / (1.0 + 2.0 * b * drops.layer_resistance / core)
+    e_core = (j_y - a) / b
+    sheath = e_core * core + 2.0 * drops.layer_resistance * j_y + layers_emf - voltage
+    if axial_field is None:
+        j_x = axial_current
+        e_x = axial_current * (1.0 + hall_parameter**2) / conductivity + hall_parameter * (
+            e_core - emf)
+    else:
+        e_x = axial_field
+        j_x = b * (axial_field - hall_parameter * (e_core - emf))
+    return ElectrodeState(j_x, j_y, e_x, voltage / height, velocity, magnetic_field,
+                          conductivity, core_fraction=core / height,
+                          layer_heat=2.0 * drops.layer_resistance * j_y**2 / height,
+                          sheath_heat=-j_y * sheath / height,
+                          electrode_drop=sheath - 2.0 * drops.layer_resistance * j_y)
+
+
+def lossy_state(wiring: str, *, conductivity, hall_parameter, velocity, magnetic_field,
+                load_factor, height, drops: ElectrodeDrops) -> ElectrodeState:
+    """The local wiring of :func:`electrode_state` with electrode drops (:func:`circuit_state`):
+    segmented J_x = 0 and continuous E_x = 0, both with V = u B h / eta; Hall with the
+    Faraday pairs shorted (V = 0) and E_x its open-circuit value (J_x = 0, the drops acting
+    on the Faraday current) over eta."""
+    _check_wiring(wiring)
+    common = dict(conductivity=conductivity, hall_parameter=hall_parameter, velocity=velocity,
+                  magnetic_field=magnetic_field, height=height, drops=drops)
+    if wiring == "hall":
+        open_circuit = circuit_state(voltage=0.0, axial_current=0.0, **common)
+        return circuit_state(voltage=0.0, axial_field=open_circuit.e_x / load_factor, **common)
+    voltage = velocity * magnetic_field * height / load_factor
+    if wiring == "segmented_faraday":
+        return circuit_state(voltage=voltage, axial_current=0.0, **common)
+    return circuit_state(voltage=voltage, axial_field=0.0, **common)
+
+
 WIRINGS = {"segmented_faraday": segmented_faraday,
            "continuous_faraday": continuous_faraday,
            "hall": hall}
@@ -148,8 +262,12 @@ def electrode_state(wiring: str, *, conductivity, hall_parameter, velocity, magn
     conductivity : sigma [S/m]; hall_parameter : beta [-]; velocity : u [m/s];
     magnetic_field : B [T]; load_factor : eta, open-circuit over loaded field [-]
     """
-    if wiring not in WIRINGS:
-        raise InputError("electrodes", f"must be one of {', '.join(WIRINGS)}, got {wiring!r}")
+    _check_wiring(wiring)
     return WIRINGS[wiring](conductivity=conductivity, hall_parameter=hall_parameter,
                            velocity=velocity, magnetic_field=magnetic_field,
                            load_factor=load_factor)
+
+
+def _check_wiring(wiring: str):
+    if wiring not in WIRINGS:
+        raise InputError("electrodes", f"must be one of {', '.join(WIRINGS)}, got {wiring!r}")

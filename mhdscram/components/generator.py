@@ -32,6 +32,32 @@ from .duct import (COMPOSITION_SIZE, DuctResult, Parameters, duct_result, gas_fr
 PARAMETERS = Parameters((("moles", COMPOSITION_SIZE), ("conductivity", 1),
                          ("magnetic_field", 1), ("load_factor", 1), ("tan_angle", 1)))
 """The generator march's run-time parameters: composition, sigma [S/m], B [T], eta, tan(theta_M)."""
+LOSS_PARAMETERS = Parameters(PARAMETERS.layout + (("upstream_length", 1),))
+"""With electrode losses, also the hot section's length before the generator [m] (the
+electrode boundary layers grow from the combustor entry)."""
+
+
+def parameters(config: EngineConfig) -> Parameters:
+    """The run-time parameters of the configuration's generator march."""
+    return PARAMETERS if config.electrode_losses == "none" else LOSS_PARAMETERS
+
+
+def station_state(config: EngineConfig, gas, *, velocity, temperature, pressure, area,
+                  run_length, conductivity, magnetic_field, load_factor):
+    """(sigma [S/m], beta [-], :class:`~mhdscram.components.electrodes.ElectrodeState`) at a
+    generator station of channel ``area`` [m^2], ``run_length`` [m] from the combustor
+    entry (floats, rows or CasADi): the configuration's conductivity, electrode-loss and
+    wiring models."""
+    model = config.conductivity_model
+    sigma, beta = model.transport(gas, pressure, temperature, conductivity, magnetic_field)
+    density = gas.density(pressure, temperature)
+    drops = config.electrode_loss_model.drops(
+        conductivity_at=lambda t: model.transport(gas, pressure, t, conductivity,
+                                                  magnetic_field)[0],
+        temperature=temperature, density=density, velocity=velocity, run_length=run_length)
+    state = config.electrodes.state(velocity, density, sigma, beta, magnetic_field,
+                                    load_factor, area / config.geometry.width, drops)
+    return sigma, beta, state
 
 
 @dataclass(frozen=True)
@@ -50,16 +76,20 @@ def _build(config: EngineConfig, effects: GeneratorEffects, kind):
     floor = config.sonic_guard
     softness = config.wall_heat_softness if config.smooth else None
 
+    layout = parameters(config)
+
     def rhs(y, p):
         u, T, P, A = y[0], y[1], y[2], y[3]
-        q = PARAMETERS.unpack(p)
+        q = layout.unpack(p)
         gas = gas_from_moles(kind, q["moles"], T, P)
-        sigma, beta = config.conductivity_model.transport(gas, P, T, q["conductivity"],
-                                                          q["magnetic_field"])
-        dq_em, dw_em = config.electrodes.rates(u, gas.density(P, T), sigma, beta,
-                                               q["magnetic_field"], q["load_factor"])
-        dq_em = dq_em if effects.em_energy else 0.0
-        dw_em = dw_em if effects.em_momentum else 0.0
+        density = gas.density(P, T)
+        _, _, s = station_state(config, gas, velocity=u, temperature=T, pressure=P, area=A,
+                                run_length=q.get("upstream_length", 0.0) + y[4],
+                                conductivity=q["conductivity"],
+                                magnetic_field=q["magnetic_field"],
+                                load_factor=q["load_factor"])
+        dq_em = s.energy_source(density) if effects.em_energy else 0.0
+        dw_em = s.lorentz_force / density if effects.em_momentum else 0.0
         q_wall, drag = closed_duct_walls(
             gas, u, T, A, width=width, friction_coefficient=config.generator_friction_coefficient,
             wall_temperature=config.generator_wall_temperature,
@@ -70,13 +100,13 @@ def _build(config: EngineConfig, effects: GeneratorEffects, kind):
         return q1d.Rates(sources, gas, area_rate=area_rate, wall_heat=q_wall, em_heat=dq_em,
                          em_work=dw_em)
 
-    return q1d.build_march("generator", rhs, PARAMETERS.size, floor, config.jit)
+    return q1d.build_march("generator", rhs, layout.size, floor, config.jit)
 
 
 def generator(inflow: FlowState, *, mass_flow, magnetic_field, load_factor, conductivity,
               angle=0.0, length=None, config: EngineConfig = EngineConfig(),
               effects: GeneratorEffects = GeneratorEffects(),
-              steps: int | None = None) -> DuctResult:
+              steps: int | None = None, upstream_length=0.0) -> DuctResult:
     """March the MHD generator from ``inflow`` (its ``area`` set).
 
     Parameters
@@ -84,14 +114,17 @@ def generator(inflow: FlowState, *, mass_flow, magnetic_field, load_factor, cond
     magnetic_field : B [T]; load_factor : eta = uB/E [-]; conductivity : sigma [S/m];
     angle : generator expansion angle theta_M [rad]; length : L_M [m] (default:
     ``config.geometry.generator_length``); steps : RK4 steps of the march (default:
-    ``config.generator_steps``)
+    ``config.generator_steps``); upstream_length : hot section before the generator [m]
+    (where the electrode boundary layers start growing; > 0 for the turbulent correlation)
     """
     kind = gas_kind(inflow.gas)
     moles = gas_moles(inflow.gas)
     march = nx.cached_solver("generator", (config, effects, kind),
                              lambda: _build(config, effects, kind))
-    p = PARAMETERS.pack(moles=moles, conductivity=conductivity, magnetic_field=magnetic_field,
-                        load_factor=load_factor, tan_angle=nx.tan(angle))
+    extra = {} if config.electrode_losses == "none" else {"upstream_length": upstream_length}
+    p = parameters(config).pack(moles=moles, conductivity=conductivity,
+                                magnetic_field=magnetic_field, load_factor=load_factor,
+                                tan_angle=nx.tan(angle), **extra)
     states = q1d.march(march, q1d.initial_state(inflow, inflow.area),
                        config.geometry.generator_length if length is None else length,
                        config.generator_steps if steps is None else steps, p)

@@ -109,18 +109,25 @@ class _Electrodes:
     wiring: ClassVar[str]
 
     def state(self, velocity, density, conductivity, hall_parameter, magnetic_field,
-              load_factor) -> electrodes.ElectrodeState:
+              load_factor, height=None, drops=None) -> electrodes.ElectrodeState:
         """The current density and field at one station (``density`` is unused: same
-        arguments as :meth:`rates`)."""
-        return electrodes.electrode_state(
+        arguments as :meth:`rates`); with ``drops`` (an
+        :class:`~mhdscram.components.electrodes.ElectrodeDrops`) the lossy circuit of a
+        channel ``height`` [m] high."""
+        if drops is None:
+            return electrodes.electrode_state(
+                self.wiring, conductivity=conductivity, hall_parameter=hall_parameter,
+                velocity=velocity, magnetic_field=magnetic_field, load_factor=load_factor)
+        return electrodes.lossy_state(
             self.wiring, conductivity=conductivity, hall_parameter=hall_parameter,
-            velocity=velocity, magnetic_field=magnetic_field, load_factor=load_factor)
+            velocity=velocity, magnetic_field=magnetic_field, load_factor=load_factor,
+            height=height, drops=drops)
 
     def rates(self, velocity, density, conductivity, hall_parameter, magnetic_field,
-              load_factor):
+              load_factor, height=None, drops=None):
         """(dq_EM/dx = J.E/(rho u) [J/(kg m)], dw_EM/dx = J_y B/rho [m/s^2])."""
         s = self.state(velocity, density, conductivity, hall_parameter, magnetic_field,
-                       load_factor)
+                       load_factor, height, drops)
         return s.energy_source(density), s.lorentz_force / density
 
 
