@@ -17,9 +17,11 @@ import pytest
 from mhdscram import numerics as nx
 from mhdscram.components import electrode_losses as losses
 from mhdscram.components import electrodes as el
+from mhdscram.components.duct import SeededGas
 from mhdscram.components.generator import generator
 from mhdscram.config import EngineConfig
 from mhdscram.flow.state import FlowState
+from mhdscram.gas.species import ATOMIC_WEIGHTS
 from mhdscram.gas.thermo import Mixture
 
 WIRINGS = tuple(el.WIRINGS)
@@ -278,3 +280,30 @@ def test_lossy_generator_derivatives_match_central_differences():
         numeric = (np.array(value(x0 + step)) - np.array(value(x0 - step))).ravel() / (
             2 * step[i])
         np.testing.assert_allclose(analytic[:, i], numeric, rtol=1e-5)
+
+
+def _seeded_march(wall):
+    """The seeded M10 design's generator (continuous Faraday, B 0.86 T, eta 1.353, 0.1 % K,
+    theta_M 10 deg, L_M 2 m) marched alone in 50 steps from its entry, frozen products
+    carrying the seed; electrode walls at ``wall`` [K], no sheath drop: the layers alone."""
+    gas = SeededGas(_entry().gas, "K", 0.001 / ATOMIC_WEIGHTS["K"])
+    entry = FlowState(1.9e5, 2771.0, 2427.0, gas, 0.163)
+    config = EngineConfig(electrodes="continuous_faraday", conductivity_model="seeded",
+                          electrode_losses="boundary_layer", electrode_sheath_drop=0.0,
+                          generator_wall_temperature=wall, generator_steps=50, jit=False)
+    mass_flow = entry.density * entry.velocity * entry.area
+    g = generator(entry, mass_flow=mass_flow, magnetic_field=0.86, load_factor=1.353,
+                  conductivity=0.0, angle=math.radians(10.0), length=2.0,
+                  upstream_length=0.5, config=config)
+    return -mass_flow * g.integral("em_heat")
+
+
+def test_seeded_hot_electrode_walls_deliver_many_times_more():
+    """The trend of combustion MHD (hot electrodes behind ~2400 K walls gave about 7 times
+    the power of 775 K electrodes behind 750 K walls): with the seeded plasma's equilibrium
+    conductivity in the layers, 2400 K walls deliver 84 times the power of 800 K walls
+    (measured 640 kW against 7.6 kW); asserted above 7, the published ratio, and the cold
+    walls' power below 5 % of the hot (docs/model-notes.md, "Electrode losses": an
+    equilibrium layer overstates the cold loss)."""
+    cold, hot = _seeded_march(800.0), _seeded_march(2400.0)
+    assert hot / cold > 7.0 and cold < 0.05 * hot and cold > 0.0

@@ -179,8 +179,8 @@ def circuit_state(*, conductivity, hall_parameter, velocity, magnetic_field, hei
     ``axial_field`` E_x [V/m] (exactly one given).
 
     Along y the core (height h_c = h - 2 delta, the flow's u and B, Ohm's law above), two
-    boundary layers (thickness delta, the same u and so the EMF u B delta; a scalar
-    conductivity, so no Hall current in them; each of area resistance R'') and the sheaths
+    boundary layers (thickness delta, the same u and so the EMF u B delta; each of area
+    resistance R'' for the transverse current, :func:`layer_conductivity`) and the sheaths
     (V_d against the current) are in series with the load (docs/model-notes.md, "Electrode
     losses"). J_y is the same through all of them, and
 
@@ -227,6 +227,16 @@ def circuit_state(*, conductivity, hall_parameter, velocity, magnetic_field, hei
                           layer_heat=2.0 * drops.layer_resistance * j_y**2 / height,
                           sheath_heat=-j_y * sheath / height,
                           electrode_drop=sheath - 2.0 * drops.layer_resistance * j_y)
+
+
+def layer_conductivity(wiring: str, conductivity, hall_parameter):
+    """The transverse conductivity [S/m] of an electrode boundary layer of local sigma and
+    beta: sigma / (1 + beta^2) on continuous electrodes (an equipotential wall: E_x = 0
+    across the thin layer, its Hall current flows), sigma on segmented ones and in a Hall
+    generator (the Hall current in the layer neglected: J_x = 0 in it)."""
+    if wiring == "continuous_faraday":
+        return conductivity / (1.0 + hall_parameter**2)
+    return conductivity
 
 
 def lossy_state(wiring: str, *, conductivity, hall_parameter, velocity, magnetic_field,

@@ -26,6 +26,7 @@ from ..flow import quasi1d as q1d
 from ..config import EngineConfig
 from ..flow.state import FlowState
 from ..flow.walls import closed_duct_walls
+from .electrodes import layer_conductivity
 from .duct import (COMPOSITION_SIZE, DuctResult, Parameters, duct_result, gas_from_moles,
                    gas_kind, gas_moles)
 
@@ -51,9 +52,10 @@ def station_state(config: EngineConfig, gas, *, velocity, temperature, pressure,
     model = config.conductivity_model
     sigma, beta = model.transport(gas, pressure, temperature, conductivity, magnetic_field)
     density = gas.density(pressure, temperature)
+    wiring = config.electrodes.wiring
     drops = config.electrode_loss_model.drops(
-        conductivity_at=lambda t: model.transport(gas, pressure, t, conductivity,
-                                                  magnetic_field)[0],
+        conductivity_at=lambda t: layer_conductivity(
+            wiring, *model.transport(gas, pressure, t, conductivity, magnetic_field)),
         temperature=temperature, density=density, velocity=velocity, run_length=run_length)
     state = config.electrodes.state(velocity, density, sigma, beta, magnetic_field,
                                     load_factor, area / config.geometry.width, drops)

@@ -1,0 +1,45 @@
+"""EngineResult.generator_profiles (issue 17 item 5): the generator's rows an MHD engineer
+reads, from the march's own models, at the thesis' M8 base case with a Hall parameter."""
+
+import numpy as np
+import pytest
+
+import mhdscram as ms
+from mhdscram.components.models import ConstantConductivity
+from mhdscram.config import EngineConfig
+from mhdscram.engine import GENERATOR_PROFILES
+
+
+@pytest.fixture(scope="module")
+def result():
+    config = EngineConfig(electrodes="continuous_faraday",
+                          conductivity_model=ConstantConductivity(2.0))
+    return ms.evaluate(8.0, config=config)
+
+
+def test_rows_are_the_stations_and_their_electrodynamics(result):
+    """One value per generator station for every key; E_y h is the load voltage u B h /
+    eta; J_x A = -beta J_y A; the delivered power density integrated over the channel
+    (trapezoid over the 201 stations, width 1 m) is electric_power within 1e-4."""
+    p = result.generator_profiles
+    assert set(p) == set(GENERATOR_PROFILES)
+    n = result.options["steps"]["generator"] + 1
+    assert all(np.shape(v) == (n,) for v in p.values())
+    assert p["x"][0] == 0.0 and p["x"][-1] == pytest.approx(result.generator_length)
+    b, eta = result.magnetic_field, result.load_factor
+    speed = p["e_y"] * eta / b
+    np.testing.assert_allclose(p["faraday_voltage"], speed * b * p["channel_height"] / eta,
+                               rtol=1e-12)
+    np.testing.assert_allclose(p["hall_current"],
+                               -p["hall_parameter"] * p["j_y"] * p["channel_height"],
+                               rtol=1e-12)
+    assert np.all(p["electrode_drop"] == 0.0) and np.all(p["conductivity"] == 100.0)
+    density = p["power_density"] * p["channel_height"]
+    power = np.sum(0.5 * (density[1:] + density[:-1]) * np.diff(p["x"]))
+    assert power == pytest.approx(result.electric_power, rel=1e-4)
+
+
+def test_to_dict_carries_them(result):
+    data = result.to_dict()["generator_profiles"]
+    assert set(data) == set(GENERATOR_PROFILES)
+    assert data["j_y"] == [float(v) for v in result.generator_profiles["j_y"]]
