@@ -50,7 +50,9 @@ class EngineResult:
     are taken over every marched station (static temperature). Generator
     electrodynamics: ``joule_power`` [W] (Lorentz work minus delivered power),
     ``max_hall_parameter``, ``max_electrode_current_density`` [A/m^2],
-    ``max_hall_field`` and ``max_faraday_field`` [V/m] over every generator station;
+    ``max_hall_field`` and ``max_faraday_field`` [V/m] over every generator station,
+    ``max_interelectrode_voltage`` [V] (-E_x times ``EngineConfig.electrode_pitch``; None
+    without a pitch);
     magnet: ``magnet_stored_energy`` [J] and ``magnet_mass`` [kg] (None unless
     ``EngineConfig.magnet_specific_stored_energy`` is set).
     ``generator_profiles``: numpy rows over the generator's stations
@@ -103,6 +105,7 @@ class EngineResult:
     max_electrode_current_density: float
     max_hall_field: float
     max_faraday_field: float
+    max_interelectrode_voltage: float | None
     ideal_isp: float
     ideal_isp_fit: float
     stations: dict = field(repr=False)

@@ -89,6 +89,21 @@ class EngineConfig:
     electrode_drop_softness : float
         Smooth only: softness [V] of the clip at zero of the voltage that drives the current
         through the sheaths (a sheath passes no current against its drop).
+    electrode_pitch : float or None
+        Axial pitch of the electrode segments [m] (typically 1-3 cm, docs/model-notes.md);
+        no default: without it ``max_interelectrode_voltage`` is not computed.
+
+    Generator walls (section 4.4)
+    -----------------------------
+    generator_friction_coefficient : float
+        Cf of the generator walls (the thesis' 0.001; a turbulent layer's
+        0.0592 Re_x^(-1/5) is 0.002-0.003 at Re_x 1e6-1e7; docs/model-notes.md).
+    generator_stanton_number : float or None
+        St of the generator walls' heat loss; None (default): the Reynolds analogy Cf/2 of
+        the thesis (Colburn's Cf/2 Pr^(-2/3) is 1.2-1.3 times that at Pr 0.7-0.75).
+    generator_wall_temperature : float
+        The generator walls' temperature [K] (the thesis' 800 K): of the wall heat and,
+        with ``electrode_losses="boundary_layer"``, of the electrode boundary layers.
 
     Magnet (:mod:`mhdscram.components.magnet`)
     ------------------------------------------
@@ -123,6 +138,7 @@ class EngineConfig:
     electrode_boundary_layer_thickness: float | None = None
     electrode_layer_nodes: int = 12
     electrode_drop_softness: float = 1.0
+    electrode_pitch: float | None = None
 
     # combustor (section 4.3)
     combustor_friction_coefficient: float = 0.007
@@ -132,6 +148,7 @@ class EngineConfig:
     # MHD generator (section 4.4)
     generator_friction_coefficient: float = 0.001
     generator_wall_temperature: float = 800.0
+    generator_stanton_number: float | None = None
     # walls of both: recovery factor tau_R of eq. 4.3.24
     recovery_factor: float = 0.9
     # nozzle (section 4.6)
@@ -203,6 +220,16 @@ class EngineConfig:
         if drop is not None and not 0.0 <= drop < math.inf:
             raise ValueError(f"electrode_sheath_drop must be a finite number >= 0 [V], got "
                              f"{drop!r}")
+        if self.generator_stanton_number is not None and \
+                not 0.0 < self.generator_stanton_number < 1.0:
+            raise ValueError("generator_stanton_number must be in (0, 1), got "
+                             f"{self.generator_stanton_number!r}")
+        for name in ("generator_friction_coefficient", "generator_wall_temperature"):
+            if not 0.0 <= getattr(self, name) < math.inf:
+                raise ValueError(f"{name} must be a finite number >= 0, got "
+                                 f"{getattr(self, name)!r}")
+        if self.electrode_pitch is not None and not 0.0 < self.electrode_pitch < math.inf:
+            raise ValueError(f"electrode_pitch must be positive [m], got {self.electrode_pitch!r}")
         thickness = self.electrode_boundary_layer_thickness
         if thickness is not None and not 0.0 < thickness < math.inf:
             raise ValueError("electrode_boundary_layer_thickness must be positive [m], got "

@@ -297,7 +297,8 @@ def _electrodynamics(path: Flowpath, gen: FlowState, config: EngineConfig) -> di
     conductivity, electrode-loss and electrode models (:data:`GENERATOR_PROFILES` as
     ``generator_profile.<name>``), and the path rows with their extremes: the Hall
     parameter beta, the Faraday-wall current density -J_y [A/m^2], the axial (Hall) field
-    -E_x and the transverse (Faraday) field E_y [V/m], each >= 0 in a generator."""
+    -E_x and the transverse (Faraday) field E_y [V/m], each >= 0 in a generator, and with an
+    electrode pitch the Hall voltage across one gap -E_x pitch [V]."""
     design = path.design
     x = path.generator.row("x")
     height = gen.area / config.geometry.width
@@ -309,6 +310,8 @@ def _electrodynamics(path: Flowpath, gen: FlowState, config: EngineConfig) -> di
     like = 0.0 * gen.temperature  # a model may give a station-independent value: broadcast it
     rows = {"hall_parameter": beta, "electrode_current_density": s.electrode_current_density,
             "hall_field": -s.e_x, "faraday_field": s.e_y}
+    if config.electrode_pitch is not None:  # the Hall field across one inter-electrode gap
+        rows["interelectrode_voltage"] = -s.e_x * config.electrode_pitch
     out = {f"generator.{name}": value + like for name, value in rows.items()}
     out.update({f"max_{name}": nx.vmax(out[f"generator.{name}"]) for name in rows})
     profile = {"x": x, "channel_height": height, "conductivity": sigma, "hall_parameter": beta,

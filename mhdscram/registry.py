@@ -141,6 +141,10 @@ OUTPUTS = {o.name: o for o in (
            "generator station", ("generator.hall_field",)),
     Output("max_faraday_field", "V/m", 1.0e3, "transverse (Faraday) electric field E_y at "
            "every generator station", ("generator.faraday_field",)),
+    Output("max_interelectrode_voltage", "V", 10.0, "Hall voltage -E_x times "
+           "EngineConfig.electrode_pitch across one gap between neighbouring electrode segments "
+           "at every generator station (no default pitch: None without it)",
+           ("generator.interelectrode_voltage",), needs="electrode_pitch"),
     Output("ideal_isp", "s", _ISP, "ideal specific impulse (appendix C)"),
     Output("ideal_isp_fit", "s", _ISP, "the thesis' fit of the ideal Isp (appendix C)"),
 )}

@@ -20,6 +20,7 @@ from mhdscram.components import electrodes as el
 from mhdscram.components.duct import SeededGas
 from mhdscram.components.generator import generator
 from mhdscram.config import EngineConfig
+from mhdscram.flow import walls
 from mhdscram.flow.state import FlowState
 from mhdscram.gas.species import ATOMIC_WEIGHTS
 from mhdscram.gas.thermo import Mixture
@@ -307,3 +308,18 @@ def test_seeded_hot_electrode_walls_deliver_many_times_more():
     equilibrium layer overstates the cold loss)."""
     cold, hot = _seeded_march(800.0), _seeded_march(2400.0)
     assert hot / cold > 7.0 and cold < 0.05 * hot and cold > 0.0
+
+
+def test_generator_stanton_number_is_the_wall_heat_input():
+    """St = Cf/2 given explicitly is the Reynolds analogy's march exactly; twice it doubles
+    the wall-heat rate at a station (rel 1e-14); friction stays Cf's."""
+    base = _march(_config("segmented_faraday", "none"))
+    same = _march(_config("segmented_faraday", "none", generator_stanton_number=0.0005))
+    assert same.integral("wall_heat") == base.integral("wall_heat")
+    gas, kw = _entry().gas, dict(wall_temperature=800.0, friction_coefficient=0.001,
+                                 perimeter_over_area=10.0, recovery_factor=0.9)
+    analogy = walls.wall_heat_rate(gas, 2427.0, 2771.0, **kw)
+    assert walls.wall_heat_rate(gas, 2427.0, 2771.0, stanton_number=0.001, **kw) == \
+        pytest.approx(2.0 * analogy, rel=1e-14)
+    with pytest.raises(ValueError, match="generator_stanton_number"):
+        EngineConfig(generator_stanton_number=-0.1)

@@ -43,3 +43,16 @@ def test_to_dict_carries_them(result):
     data = result.to_dict()["generator_profiles"]
     assert set(data) == set(GENERATOR_PROFILES)
     assert data["j_y"] == [float(v) for v in result.generator_profiles["j_y"]]
+
+
+def test_interelectrode_voltage_is_the_hall_field_times_the_pitch(result):
+    """Segmented electrodes 2 cm apart with beta = 1: max_interelectrode_voltage is
+    max(-E_x) x 0.02 m (rel 1e-12); without a pitch it is None (no default)."""
+    config = EngineConfig(conductivity_model=ConstantConductivity(2.0), electrode_pitch=0.02)
+    segmented = ms.evaluate(8.0, config=config)
+    assert segmented.max_hall_field > 0.0
+    assert segmented.max_interelectrode_voltage == pytest.approx(
+        0.02 * segmented.max_hall_field, rel=1e-12)
+    assert result.max_interelectrode_voltage is None
+    with pytest.raises(ValueError, match="electrode_pitch"):
+        EngineConfig(electrode_pitch=0.0)

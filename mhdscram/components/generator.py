@@ -96,7 +96,8 @@ def _build(config: EngineConfig, effects: GeneratorEffects, kind):
             gas, u, T, A, width=width, friction_coefficient=config.generator_friction_coefficient,
             wall_temperature=config.generator_wall_temperature,
             recovery_factor=config.recovery_factor, softness=softness,
-            heat=effects.wall_heat, friction=effects.friction)
+            heat=effects.wall_heat, friction=effects.friction,
+            stanton_number=config.generator_stanton_number)
         area_rate = width * q["tan_angle"] if effects.area_change else 0.0
         sources = q1d.Sources(heat=dq_em + q_wall, force=dw_em - drag, area_log=area_rate / A)
         return q1d.Rates(sources, gas, area_rate=area_rate, wall_heat=q_wall, em_heat=dq_em,

@@ -113,7 +113,7 @@ def expression(item, outputs, design):
     callable ``f(outputs, design)``. A callable that raises or returns something that is
     not a number or an expression is a ValueError naming it."""
     if isinstance(item, Bound):
-        if item.name in PATH_CONSTRAINTS:
+        if item.name in PATH_CONSTRAINTS and item.name in outputs:
             return ca.vertcat(*[ca.vec(outputs[r]) for r in PATH_CONSTRAINTS[item.name]])
         item = item.name
     function = _callable_of(item)

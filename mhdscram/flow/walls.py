@@ -18,14 +18,17 @@ def recovery_temperature(gas, u, T, recovery_factor):
 
 
 def wall_heat_rate(gas, u, T, *, wall_temperature, friction_coefficient, perimeter_over_area,
-                   recovery_factor, softness=None):
-    """dq_wall/dx = Cf/2 Cp (T_w - T_rec) c/A, never positive [J/(kg m)], eq. 4.3.24.
+                   recovery_factor, softness=None, stanton_number=None):
+    """dq_wall/dx = St Cp (T_w - T_rec) c/A, never positive [J/(kg m)], eq. 4.3.24 with the
+    Reynolds analogy St = Cf/2, or a given ``stanton_number``.
 
     ``softness`` [K] replaces the exact clip min(0, .) by a smooth one.
     """
     excess = recovery_temperature(gas, u, T, recovery_factor) - wall_temperature
     positive = nx.fmax(excess, 0.0) if softness is None else nx.smooth_max(excess, 0.0, softness)
-    return -0.5 * friction_coefficient * gas.cp(T) * positive * perimeter_over_area
+    if stanton_number is None:
+        return -0.5 * friction_coefficient * gas.cp(T) * positive * perimeter_over_area
+    return -stanton_number * gas.cp(T) * positive * perimeter_over_area
 
 
 def friction_rate(u, *, friction_coefficient, perimeter_over_area):
@@ -39,13 +42,16 @@ def closed_duct_perimeter_over_area(area, width):
 
 
 def closed_duct_walls(gas, u, T, area, *, width, friction_coefficient, wall_temperature,
-                      recovery_factor, softness=None, heat=True, friction=True):
-    """(dq_wall/dx, df_c/dx) of a closed rectangular duct; either may be switched off."""
+                      recovery_factor, softness=None, heat=True, friction=True,
+                      stanton_number=None):
+    """(dq_wall/dx, df_c/dx) of a closed rectangular duct; either may be switched off
+    (``stanton_number``: None for the Reynolds analogy St = Cf/2)."""
     c_over_a = closed_duct_perimeter_over_area(area, width)
     q_wall = wall_heat_rate(
         gas, u, T, wall_temperature=wall_temperature,
         friction_coefficient=friction_coefficient, perimeter_over_area=c_over_a,
-        recovery_factor=recovery_factor, softness=softness) if heat else 0.0
+        recovery_factor=recovery_factor, softness=softness,
+        stanton_number=stanton_number) if heat else 0.0
     drag = friction_rate(u, friction_coefficient=friction_coefficient,
                          perimeter_over_area=c_over_a) if friction else 0.0
     return q_wall, drag
