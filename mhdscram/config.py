@@ -10,6 +10,7 @@ from .components.models import (CHEMISTRY_MODELS, CONDUCTIVITY_MODELS, ELECTRODE
                                 ConstantConductivity, FrozenChemistry, SeededConductivity,
                                 SegmentedFaraday)
 from .components.electrode_losses import LOSS_MODELS, loss_model
+from .components.electrodes import SECTIONED_WIRINGS
 from .flow.quasi1d import CHOKED_MARGIN, SonicFloor
 from .gas.equilibrium import SEEDS
 from .gas.fuel import Fuel
@@ -89,6 +90,12 @@ class EngineConfig:
     electrode_drop_softness : float
         Smooth only: softness [V] of the clip at zero of the voltage that drives the current
         through the sheaths (a sheath passes no current against its drop).
+    electrode_sections : int or None
+        Sections of the channel each loaded as a whole, N >= 1: continuous Faraday
+        electrodes as N pairs, each at one voltage V_k = mean(u B h over the section) / eta;
+        a Hall channel as N axial loads, each carrying one current. None (default): every
+        station loaded at its own u B / eta (the N -> infinity limit, the model before
+        sections). Not with segmented electrodes (loaded segment by segment, the thesis).
     electrode_pitch : float or None
         Axial pitch of the electrode segments [m] (typically 1-3 cm, docs/model-notes.md);
         no default: without it ``max_interelectrode_voltage`` is not computed.
@@ -139,6 +146,7 @@ class EngineConfig:
     electrode_layer_nodes: int = 12
     electrode_drop_softness: float = 1.0
     electrode_pitch: float | None = None
+    electrode_sections: int | None = None
 
     # combustor (section 4.3)
     combustor_friction_coefficient: float = 0.007
@@ -228,6 +236,14 @@ class EngineConfig:
             if not 0.0 <= getattr(self, name) < math.inf:
                 raise ValueError(f"{name} must be a finite number >= 0, got "
                                  f"{getattr(self, name)!r}")
+        sections = self.electrode_sections
+        if sections is not None and not (isinstance(sections, int) and sections >= 1):
+            raise ValueError(f"electrode_sections must be an integer >= 1 or None, got "
+                             f"{sections!r}")
+        if sections is not None and self.electrodes.wiring not in SECTIONED_WIRINGS:
+            raise ValueError(f"electrode_sections loads {' or '.join(SECTIONED_WIRINGS)} "
+                             f"electrodes, not {self.electrodes.wiring!r} (segmented electrodes "
+                             "are loaded segment by segment)")
         if self.electrode_pitch is not None and not 0.0 < self.electrode_pitch < math.inf:
             raise ValueError(f"electrode_pitch must be positive [m], got {self.electrode_pitch!r}")
         thickness = self.electrode_boundary_layer_thickness

@@ -306,7 +306,8 @@ def _electrodynamics(path: Flowpath, gen: FlowState, config: EngineConfig) -> di
         config, gen.gas, velocity=gen.velocity, temperature=gen.temperature,
         pressure=gen.pressure, area=gen.area, run_length=design["combustor_length"] + x,
         conductivity=design["conductivity"], magnetic_field=design["magnetic_field"],
-        load_factor=design["load_factor"])
+        load_factor=design["load_factor"],
+        section_value=getattr(path.generator, "section_values", None))
     like = 0.0 * gen.temperature  # a model may give a station-independent value: broadcast it
     rows = {"hall_parameter": beta, "electrode_current_density": s.electrode_current_density,
             "hall_field": -s.e_x, "faraday_field": s.e_y}

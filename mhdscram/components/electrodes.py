@@ -257,6 +257,28 @@ def lossy_state(wiring: str, *, conductivity, hall_parameter, velocity, magnetic
     return circuit_state(voltage=voltage, axial_field=0.0, **common)
 
 
+SECTIONED_WIRINGS = ("continuous_faraday", "hall")
+"""The wirings whose loads span sections of the channel (``EngineConfig.electrode_sections``)."""
+
+
+def sectioned_state(wiring: str, *, conductivity, hall_parameter, velocity, magnetic_field,
+                    height, width, drops: ElectrodeDrops, section_value) -> ElectrodeState:
+    """The state at a station of a section loaded as a whole (:func:`circuit_state`):
+    continuous Faraday electrodes at the section's one voltage V = ``section_value`` [V]
+    (E_x = 0), or a Hall channel (Faraday pairs shorted, V = 0) carrying the section's one
+    axial current I = ``section_value`` [A], J_x = I / (h_core w) in the core of a channel
+    ``width`` w [m] wide."""
+    common = dict(conductivity=conductivity, hall_parameter=hall_parameter, velocity=velocity,
+                  magnetic_field=magnetic_field, height=height, drops=drops)
+    if wiring == "continuous_faraday":
+        return circuit_state(voltage=section_value, axial_field=0.0, **common)
+    if wiring == "hall":
+        core_area = (height - 2.0 * drops.layer_thickness) * width
+        return circuit_state(voltage=0.0, axial_current=section_value / core_area, **common)
+    raise InputError("electrodes", f"sections are loaded on {' or '.join(SECTIONED_WIRINGS)} "
+                     f"electrodes, not {wiring!r}")
+
+
 WIRINGS = {"segmented_faraday": segmented_faraday,
            "continuous_faraday": continuous_faraday,
            "hall": hall}

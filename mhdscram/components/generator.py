@@ -19,14 +19,17 @@ wall at the generator angle theta_M, frozen composition.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
+
+import casadi as ca
 
 from .. import numerics as nx
 from ..flow import quasi1d as q1d
 from ..config import EngineConfig
 from ..flow.state import FlowState
 from ..flow.walls import closed_duct_walls
-from .electrodes import layer_conductivity
+from .electrodes import ElectrodeDrops, layer_conductivity, sectioned_state
+from .sections import SectionSolver
 from .duct import (COMPOSITION_SIZE, DuctResult, Parameters, duct_result, gas_from_moles,
                    gas_kind, gas_moles)
 
@@ -38,17 +41,40 @@ LOSS_PARAMETERS = Parameters(PARAMETERS.layout + (("upstream_length", 1),))
 electrode boundary layers grow from the combustor entry)."""
 
 
+SECTION_VALUE = (("section_value", 1),)
+"""With ``electrode_sections``, last: the voltage [V] or current [A] of the step's section."""
+
+
 def parameters(config: EngineConfig) -> Parameters:
     """The run-time parameters of the configuration's generator march."""
-    return PARAMETERS if config.electrode_losses == "none" else LOSS_PARAMETERS
+    if config.electrode_losses == "none" and config.electrode_sections is None:
+        return PARAMETERS
+    layout = LOSS_PARAMETERS.layout if config.electrode_losses != "none" else PARAMETERS.layout
+    return Parameters(layout + (SECTION_VALUE if config.electrode_sections is not None else ()))
 
 
 def station_state(config: EngineConfig, gas, *, velocity, temperature, pressure, area,
-                  run_length, conductivity, magnetic_field, load_factor):
+                  run_length, conductivity, magnetic_field, load_factor, section_value=None):
     """(sigma [S/m], beta [-], :class:`~mhdscram.components.electrodes.ElectrodeState`) at a
     generator station of channel ``area`` [m^2], ``run_length`` [m] from the combustor
     entry (floats, rows or CasADi): the configuration's conductivity, electrode-loss and
-    wiring models."""
+    wiring models; with ``electrode_sections``, the station's section at ``section_value``
+    (its voltage [V] or Hall current [A])."""
+    sigma, beta, density, drops = _station_parts(config, gas, velocity, temperature, pressure,
+                                                 run_length, conductivity, magnetic_field)
+    height = area / config.geometry.width
+    if config.electrode_sections is None:
+        state = config.electrodes.state(velocity, density, sigma, beta, magnetic_field,
+                                        load_factor, height, drops)
+    else:
+        state = _sectioned(config, sigma, beta, velocity, magnetic_field, height, drops,
+                           section_value)
+    return sigma, beta, state
+
+
+def _station_parts(config, gas, velocity, temperature, pressure, run_length, conductivity,
+                   magnetic_field):
+    """(sigma, beta, density, electrode drops or None) at a station."""
     model = config.conductivity_model
     sigma, beta = model.transport(gas, pressure, temperature, conductivity, magnetic_field)
     density = gas.density(pressure, temperature)
@@ -57,9 +83,15 @@ def station_state(config: EngineConfig, gas, *, velocity, temperature, pressure,
         conductivity_at=lambda t: layer_conductivity(
             wiring, *model.transport(gas, pressure, t, conductivity, magnetic_field)),
         temperature=temperature, density=density, velocity=velocity, run_length=run_length)
-    state = config.electrodes.state(velocity, density, sigma, beta, magnetic_field,
-                                    load_factor, area / config.geometry.width, drops)
-    return sigma, beta, state
+    return sigma, beta, density, drops
+
+
+def _sectioned(config, sigma, beta, velocity, magnetic_field, height, drops, section_value):
+    return sectioned_state(config.electrodes.wiring, conductivity=sigma, hall_parameter=beta,
+                           velocity=velocity, magnetic_field=magnetic_field, height=height,
+                           width=config.geometry.width,
+                           drops=ElectrodeDrops() if drops is None else drops,
+                           section_value=section_value)
 
 
 @dataclass(frozen=True)
@@ -89,7 +121,8 @@ def _build(config: EngineConfig, effects: GeneratorEffects, kind):
                                 run_length=q.get("upstream_length", 0.0) + y[4],
                                 conductivity=q["conductivity"],
                                 magnetic_field=q["magnetic_field"],
-                                load_factor=q["load_factor"])
+                                load_factor=q["load_factor"],
+                                section_value=q.get("section_value"))
         dq_em = s.energy_source(density) if effects.em_energy else 0.0
         dw_em = s.lorentz_force / density if effects.em_momentum else 0.0
         q_wall, drag = closed_duct_walls(
@@ -125,10 +158,70 @@ def generator(inflow: FlowState, *, mass_flow, magnetic_field, load_factor, cond
     march = nx.cached_solver("generator", (config, effects, kind),
                              lambda: _build(config, effects, kind))
     extra = {} if config.electrode_losses == "none" else {"upstream_length": upstream_length}
-    p = parameters(config).pack(moles=moles, conductivity=conductivity,
-                                magnetic_field=magnetic_field, load_factor=load_factor,
-                                tan_angle=nx.tan(angle), **extra)
-    states = q1d.march(march, q1d.initial_state(inflow, inflow.area),
-                       config.geometry.generator_length if length is None else length,
-                       config.generator_steps if steps is None else steps, p)
-    return duct_result(states, inflow, lambda x: inflow.gas, mass_flow)
+    values = dict(moles=moles, conductivity=conductivity, magnetic_field=magnetic_field,
+                  load_factor=load_factor, tan_angle=nx.tan(angle), **extra)
+    length = config.geometry.generator_length if length is None else length
+    steps = config.generator_steps if steps is None else steps
+    y0 = q1d.initial_state(inflow, inflow.area)
+    if config.electrode_sections is None:
+        states = q1d.march(march, y0, length, steps, parameters(config).pack(**values))
+        return duct_result(states, inflow, lambda x: inflow.gas, mass_flow)
+    solver = nx.cached_solver("generator_sections", (config, effects, kind, steps),
+                              lambda: _section_solver(config, kind, march, steps))
+    base = _base_layout(config).pack(**values)
+    z, states = solver.solve(_section_guess(config, inflow, values, length), y0,
+                             length / steps, base)
+    result = duct_result(states, inflow, lambda x: inflow.gas, mass_flow)
+    return GeneratorResult(**{f.name: getattr(result, f.name) for f in fields(DuctResult)},
+                           section_values=solver.station_values(z))
+
+
+@dataclass(frozen=True, eq=False)
+class GeneratorResult(DuctResult):
+    """A generator loaded by sections: ``section_values``, the section voltage [V]
+    (continuous) or Hall current [A] at every station (:mod:`~mhdscram.components.sections`)."""
+
+    section_values: object = None
+
+
+def _base_layout(config: EngineConfig) -> Parameters:
+    """The march's parameters without the section value (its last)."""
+    return Parameters(parameters(config).layout[:-1])
+
+
+def _section_guess(config, inflow, values, length):
+    """Section voltages u_in B h(x_mid) / eta of a straight channel, or zero Hall currents."""
+    n = config.electrode_sections
+    if config.electrodes.wiring == "hall":
+        return [0.0] * n
+    width = config.geometry.width
+    return [inflow.velocity * values["magnetic_field"]
+            * (inflow.area + width * values["tan_angle"] * length * (k + 0.5) / n) / width
+            / values["load_factor"] for k in range(n)]
+
+
+def _section_solver(config, kind, march, steps) -> SectionSolver:
+    layout = _base_layout(config)
+    hall_station = None
+    if config.electrodes.wiring == "hall":
+        hall_station = _hall_station(config, kind, parameters(config))
+    return SectionSolver("generator_sections", march, wiring=config.electrodes.wiring,
+                         sections=config.electrode_sections, steps=steps, n_base=layout.size,
+                         unpack=layout.unpack, width=config.geometry.width,
+                         hall_station=hall_station)
+
+
+def _hall_station(config, kind, layout) -> ca.Function:
+    """SX ``(y, p) -> (g0, s)``: -E_x at a station of a Hall section carrying no current,
+    and its change per ampere of the section's current (the circuit is linear in it)."""
+    y, p = ca.SX.sym("y", q1d.N_STATE), ca.SX.sym("p", layout.size)
+    q = layout.unpack(p)
+    u, T, P, A = y[0], y[1], y[2], y[3]
+    gas = gas_from_moles(kind, q["moles"], T, P)
+    sigma, beta, _, drops = _station_parts(config, gas, u, T, P,
+                                           q.get("upstream_length", 0.0) + y[4],
+                                           q["conductivity"], q["magnetic_field"])
+    open_circuit, unit = (-_sectioned(config, sigma, beta, u, q["magnetic_field"],
+                                      A / config.geometry.width, drops, current).e_x
+                          for current in (0.0, 1.0))
+    return ca.Function("hall_station", [y, p], [open_circuit, unit - open_circuit])

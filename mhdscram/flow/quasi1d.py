@@ -216,6 +216,21 @@ class March:
         self.step = step
         self.n_param = n_param
         self._marches: dict[int, ca.Function] = {}
+        self._varying: dict[int, ca.Function] = {}
+
+    def varying(self, steps: int) -> ca.Function:
+        """``(y0, h, P) -> Y``: ``steps`` steps, step i with the parameters of column i of
+        the n_param x steps matrix P (the same compiled step)."""
+        if steps not in self._varying:
+            accumulate = self.step.mapaccum(f"{self.name}_varying{steps}", steps, [0], [0],
+                                            {"base": max(steps, 2)})
+            y0 = ca.MX.sym("y0", N_STATE)
+            h = ca.MX.sym("h")
+            p = ca.MX.sym("p", self.n_param, steps)
+            ys = accumulate(y0, ca.repmat(h, 1, steps), p)
+            self._varying[steps] = ca.Function(f"{self.name}_varying{steps}", [y0, h, p],
+                                               [ca.horzcat(y0, ys)])
+        return self._varying[steps]
 
     def __call__(self, steps: int) -> ca.Function:
         if steps not in self._marches:
