@@ -228,7 +228,7 @@ def _entry():
 def _config(wiring, loss, **kw):
     drops = {} if loss == "none" else {"electrode_sheath_drop": 50.0}
     return EngineConfig(electrodes=wiring, conductivity_model=ArrheniusConductivity(),
-                        electrode_losses=loss, **drops, **kw)
+                        electrode_losses=loss, jit=False, **drops, **kw)
 
 
 def _march(config, **design):

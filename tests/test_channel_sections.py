@@ -28,7 +28,7 @@ LOSSES = {"none": {}, "sheath": dict(electrode_sheath_drop=20.0),
 def _config(wiring, sections, loss="none", **kw):
     return EngineConfig(electrodes=wiring, conductivity_model=ArrheniusConductivity(),
                         electrode_sections=sections, electrode_losses=loss,
-                        **LOSSES[loss], **kw)
+                        jit=False, **LOSSES[loss], **kw)
 
 
 def _march(config, entry=None, **design):
