@@ -11,15 +11,17 @@ COMPONENTS = ("inlet", "combustor", "generator", "nozzle")
 
 
 def profile_figure(result, title: str | None = None):
-    """Mach number, static temperature and pressure along the flowpath of an EngineResult.
+    """Mach number, static temperature and pressure along the flowpath of an EngineResult,
+    and the generator's load voltage E_y h, axial current J_x A and electrode drop.
 
     Component boundaries are shaded; x is measured from the vehicle nose [m].
     """
     profiles = result.profiles
-    fig, axes = plt.subplots(3, 1, sharex=True, figsize=(7.5, 7.5), constrained_layout=True)
+    fig, axes = plt.subplots(4, 1, sharex=True, figsize=(7.5, 9.5), constrained_layout=True)
     series = (("mach", "Mach number [-]", 1.0), ("temperature", "static temperature [K]", 1.0),
               ("pressure", "static pressure [kPa]", 1e-3))
     x = profiles["x"]
+    _generator_panel(axes[3], result)
     for ax, (name, label, factor) in zip(axes, series):
         ax.plot(x, profiles[name] * factor, color="C0", lw=1.6)
         ax.set_ylabel(label)
@@ -27,12 +29,27 @@ def profile_figure(result, title: str | None = None):
     _shade_components(axes, result)
     axes[1].axhline(3500.0, color="C3", lw=0.8, ls="--", label="3500 K")
     axes[0].axhline(1.0, color="0.4", lw=0.8, ls=":")
-    axes[-1].set_yscale("log")
+    axes[2].set_yscale("log")
     axes[-1].set_xlabel("distance from the nose x [m]")
     fig.suptitle(title or (f"M0 = {result.mach:g}: B = {result.magnetic_field:.3g} T, "
                                 f"eta = {result.load_factor:.3g}, theta_M = "
                                 f"{result.generator_angle_deg:.3g} deg"))
     return fig
+
+
+def _generator_panel(ax, result):
+    """E_y h, J_x A and the electrode drop over the generator (its stations from the nose)."""
+    rows = result.generator_profiles
+    if not rows:
+        return
+    start = result.profiles["x"][2] + result.options["lengths"][0]
+    x = start + rows["x"]
+    ax.plot(x, rows["faraday_voltage"], color="C0", lw=1.6, label="load voltage E_y h [V]")
+    ax.plot(x, rows["electrode_drop"], color="C3", lw=1.2, label="electrode drop [V]")
+    ax.plot(x, rows["hall_current"], color="C2", lw=1.2, ls="--", label="J_x A [A]")
+    ax.set_ylabel("generator [V], [A]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="upper left")
 
 
 def _shade_components(axes, result):
