@@ -68,7 +68,12 @@ class SectionSolver:
 
     def columns(self, z, base):
         """The n_param x steps parameters: the base column and each step's section value."""
-        return ca.vertcat(ca.repmat(base, 1, self.steps), ca.mtimes(ca.vec(z).T, self.select))
+        if isinstance(z, ca.MX) or isinstance(base, ca.MX):
+            return ca.vertcat(ca.repmat(base, 1, self.steps),
+                              ca.mtimes(ca.vec(z).T, self.select))
+        select = np.asarray(self.select)
+        return np.vstack([np.repeat(np.asarray(base, dtype=float).reshape(-1, 1), self.steps, 1),
+                          np.asarray(z, dtype=float).reshape(1, -1) @ select])
 
     def run(self, z, y0, h, base):
         """The marched states (N_STATE x (steps + 1)) with section values z."""
@@ -105,11 +110,10 @@ class SectionSolver:
         z = kind(nx.stack(list(guess)))
         for _ in range(SECTION_PASSES):
             z = self.update(self.run(z, y0, h, base), h, base)
+        if not symbolic:  # the root is the passes' result: only its derivative needs the solve
+            return np.array(z).ravel(), np.array(self.run(z, y0, h, base))
         z = self.root.function(z, ca.vertcat(y0, h, base))
-        states = self.run(z, y0, h, base)
-        if symbolic:
-            return z, states
-        return np.array(z).ravel(), np.array(states)
+        return z, self.run(z, y0, h, base)
 
     def station_values(self, z):
         """The section value of every station (steps + 1; the last step's at the exit)."""

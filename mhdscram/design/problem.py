@@ -40,7 +40,8 @@ PHYSICS = ("enthalpy", "chemistry", "conductivity_model", "seed", "electrodes",
            "hall_parameter_per_tesla", "magnet_volume_factor", "magnet_specific_stored_energy",
            "combustor_steps", "generator_steps", "nozzle_closed_steps", "nozzle_open_steps",
            "electrode_losses", "electrode_sheath_drop", "electrode_boundary_layer_thickness",
-           "electrode_layer_nodes", "electrode_pitch", "generator_wall_temperature",
+           "electrode_layer_nodes", "electrode_pitch", "electrode_sections",
+           "generator_wall_temperature",
            "generator_friction_coefficient", "generator_stanton_number")
 """Keys of a problem's ``physics`` section: the EngineConfig options a problem may set
 (the models, their constants and the marches' RK4 step counts)."""

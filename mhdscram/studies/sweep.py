@@ -48,6 +48,7 @@ from typing import Callable, Mapping
 import numpy as np
 
 from ..analysis import SCALARS, evaluate
+from ..components.models import ELECTRODES
 from ..config import EngineConfig
 from ..design.core import solve_sweep
 from ..design.problem import (Problem, ProblemError, from_data, header_issues, line_for,
@@ -66,14 +67,18 @@ RANGE_KEYS = {"start", "stop", "num"}
 
 NUMERIC_INPUTS = ("mach",) + DESIGN
 FLAG_INPUTS = ("mhd", "choke_rule")
-EVALUATE_INPUTS = NUMERIC_INPUTS + FLAG_INPUTS + ("enthalpy",)
-"""Names an evaluation sweep may set in ``base`` or sweep: evaluate's keywords and ``enthalpy``."""
+CONFIG_INPUTS = ("enthalpy", "electrodes")
+"""EngineConfig options an evaluation sweep may set or sweep (the electrode wiring: a design
+choice, docs/real-physics.md)."""
+EVALUATE_INPUTS = NUMERIC_INPUTS + FLAG_INPUTS + CONFIG_INPUTS
+"""Names an evaluation sweep may set in ``base`` or sweep: evaluate's keywords, ``enthalpy``
+and ``electrodes``."""
 
 
 def _evaluate_defaults() -> dict:
     signature = inspect.signature(evaluate)
     return {**BASE_CASE, **{name: signature.parameters[name].default for name in FLAG_INPUTS},
-            "enthalpy": EngineConfig().enthalpy}
+            "enthalpy": EngineConfig().enthalpy, "electrodes": EngineConfig().electrodes.wiring}
 
 
 DEFAULT_CHUNK = 8
@@ -280,8 +285,9 @@ def _check_value(name, value, path) -> list:
         return [] if _is_number(value) else [(path, f"must be a number, got {value!r}")]
     if name in FLAG_INPUTS:
         return [] if isinstance(value, bool) else [(path, f"must be true or false, got {value!r}")]
-    if value not in ENTHALPIES:
-        return [(path, f"must be one of {', '.join(ENTHALPIES)}, got {value!r}")]
+    allowed = ENTHALPIES if name == "enthalpy" else tuple(ELECTRODES)
+    if value not in allowed:
+        return [(path, f"must be one of {', '.join(allowed)}, got {value!r}")]
     return []
 
 
@@ -417,10 +423,11 @@ def _reason(error: BaseException) -> str:
 
 
 def _evaluate_row(inputs: dict) -> dict:
-    kwargs = {k: v for k, v in inputs.items() if k != "enthalpy"}
+    kwargs = {k: v for k, v in inputs.items() if k not in CONFIG_INPUTS}
     row = dict(inputs)
     try:
-        result = evaluate(config=EngineConfig(enthalpy=inputs["enthalpy"]), **kwargs)
+        config = EngineConfig(**{k: inputs[k] for k in CONFIG_INPUTS})
+        result = evaluate(config=config, **kwargs)
     except Exception as error:  # noqa: BLE001 -- a failed point is data, never a stop
         row.update({k: None for k in SCALARS})
         row.update(generator_angle_deg_used=None, combustor_angle_deg_used=None,
