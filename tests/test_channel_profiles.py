@@ -56,3 +56,18 @@ def test_interelectrode_voltage_is_the_hall_field_times_the_pitch(result):
     assert result.max_interelectrode_voltage is None
     with pytest.raises(ValueError, match="electrode_pitch"):
         EngineConfig(electrode_pitch=0.0)
+
+
+def test_the_channel_design_file_loads_with_its_physics():
+    """designs/seeded_power_m10_channel.yaml (docs/real-physics.md section 6): the realisable
+    channel's options reach the EngineConfig, and its gap-voltage bound is a path bound."""
+    from pathlib import Path
+
+    from mhdscram import load_problem
+    problem = load_problem(Path(__file__).resolve().parents[1] / "designs"
+                           / "seeded_power_m10_channel.yaml")
+    config = problem.config()
+    assert config.electrode_losses == "boundary_layer" and config.electrode_pitch == 0.02
+    assert config.electrode_wall_temperature == 2000.0
+    assert config.electrodes.wiring == "segmented_faraday"
+    assert any(c.name == "max_interelectrode_voltage" for c in problem.constraints)
