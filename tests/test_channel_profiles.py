@@ -71,3 +71,24 @@ def test_the_channel_design_file_loads_with_its_physics():
     assert config.electrode_wall_temperature == 2000.0
     assert config.electrodes.wiring == "segmented_faraday"
     assert any(c.name == "max_interelectrode_voltage" for c in problem.constraints)
+
+
+def test_engine_carries_the_section_voltages_and_drops():
+    """In the whole engine (thermal balance around the section rootfinder), two continuous
+    pairs with a 20 V sheath: E_y h takes two values along the generator (rel 1e-12 within
+    each), the drop is 20 V wherever current flows, and the power is below the ideal
+    local channel's."""
+    config = EngineConfig(electrodes="continuous_faraday",
+                          conductivity_model=ConstantConductivity(2.0), electrode_sections=2,
+                          electrode_losses="sheath", electrode_sheath_drop=20.0)
+    lossy = ms.evaluate(8.0, config=config, generator_angle_deg=2.0)
+    ideal = ms.evaluate(8.0, config=EngineConfig(electrodes="continuous_faraday",
+                                                 conductivity_model=ConstantConductivity(2.0)),
+                        generator_angle_deg=2.0)
+    p = lossy.generator_profiles
+    first, second = p["faraday_voltage"][:100], p["faraday_voltage"][100:]
+    np.testing.assert_allclose(first, first[0], rtol=1e-12)
+    np.testing.assert_allclose(second, second[0], rtol=1e-12)
+    assert second[0] > first[0] > 0
+    np.testing.assert_allclose(p["electrode_drop"], 20.0, rtol=1e-12)
+    assert 0 < lossy.electric_power < ideal.electric_power
