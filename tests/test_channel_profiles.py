@@ -92,3 +92,17 @@ def test_engine_carries_the_section_voltages_and_drops():
     assert second[0] > first[0] > 0
     np.testing.assert_allclose(p["electrode_drop"], 20.0, rtol=1e-12)
     assert 0 < lossy.electric_power < ideal.electric_power
+
+
+def test_electrodes_is_an_evaluation_sweep_axis(tmp_path):
+    """A sweep over the wiring: one row per wiring, each evaluated with it (continuous with
+    beta = 0 is the segmented channel); a bad wiring is a validation issue naming it."""
+    from mhdscram.design.problem import ProblemError
+    from mhdscram.studies.sweep import Sweep, run_sweep
+    rows = run_sweep(Sweep("wirings", "evaluate", {"mach": 8},
+                           {"electrodes": ["segmented_faraday", "hall"]}),
+                     tmp_path, progress=False).rows
+    assert [r["electrodes"] for r in rows] == ["segmented_faraday", "hall"]
+    assert rows[0]["electric_power"] > 0 and rows[1]["electric_power"] == 0.0  # beta = 0
+    with pytest.raises(ProblemError, match="parameters.electrodes"):
+        Sweep("bad", "evaluate", {"mach": 8}, {"electrodes": ["diagonal"]})
