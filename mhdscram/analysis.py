@@ -51,9 +51,15 @@ class EngineResult:
     are taken over every marched station (static temperature). Generator
     electrodynamics: ``joule_power`` [W] (Lorentz work minus delivered power),
     ``max_hall_parameter``, ``max_electrode_current_density`` [A/m^2],
-    ``max_hall_field`` and ``max_faraday_field`` [V/m] over every generator station;
+    ``max_hall_field`` and ``max_faraday_field`` [V/m] over every generator station,
+    ``max_interelectrode_voltage`` [V] (-E_x times ``EngineConfig.electrode_pitch``; None
+    without a pitch);
     magnet: ``magnet_stored_energy`` [J] and ``magnet_mass`` [kg] (None unless
     ``EngineConfig.magnet_specific_stored_energy`` is set).
+    ``generator_profiles``: numpy rows over the generator's stations
+    (:data:`mhdscram.engine.GENERATOR_PROFILES`: x, channel height, sigma, beta, J, E, the
+    delivered power density, the load voltage E_y h, the axial current J_x A and the
+    electrode drop).
     """
 
     mach: float
@@ -100,19 +106,22 @@ class EngineResult:
     max_electrode_current_density: float
     max_hall_field: float
     max_faraday_field: float
+    max_interelectrode_voltage: float | None
     ideal_isp: float
     ideal_isp_fit: float
     stations: dict = field(repr=False)
     forces: dict = field(repr=False)
     profiles: dict = field(repr=False)
     options: dict = field(repr=False)
+    generator_profiles: dict = field(repr=False, default_factory=dict)
 
     def to_dict(self) -> dict:
         """Plain JSON-ready data (floats, lists, dicts): every field but the design inputs
         the configuration's models ignore (``conductivity`` under the seeded plasma), and
         ``physics``, every physics option by its registry name (:func:`physics_options`)."""
         data = asdict(self)
-        data["profiles"] = {k: [float(v) for v in arr] for k, arr in self.profiles.items()}
+        for name in ("profiles", "generator_profiles"):
+            data[name] = {k: [float(v) for v in arr] for k, arr in getattr(self, name).items()}
         options = data.pop("options")
         data["physics"] = options.pop("physics", {})
         for name in options.pop("ignored_inputs", ()):
@@ -122,7 +131,8 @@ class EngineResult:
 
 
 SCALARS = tuple(f for f in EngineResult.__dataclass_fields__
-                if f not in ("mach", "mhd", "stations", "forces", "profiles", "options")
+                if f not in ("mach", "mhd", "stations", "forces", "profiles", "options",
+                             "generator_profiles")
                 and f not in DESIGN)
 """The scalar outputs (the output registry's names, in its order)."""
 
@@ -430,6 +440,8 @@ def _result(mach, design, mhd, out, config: EngineConfig) -> EngineResult:
     stations = {s: {f: out[f"{s}.{f}"] for f in eng.STATION_FIELDS} for s in eng.STATIONS}
     forces = {name: out[f"force_{name}"] for name in eng.FORCES}
     profiles = {name: np.asarray(out[f"profile.{name}"]) for name in eng.PROFILE_FIELDS}
+    generator_profiles = {name: np.asarray(out[f"generator_profile.{name}"]).ravel()
+                          for name in eng.GENERATOR_PROFILES}
     geo = _geometry(config, design)
     options = {"physics": physics_options(config), "ignored_inputs": ignored_inputs(config),
                "enthalpy": config.enthalpy, "formulation": config.formulation,
@@ -440,4 +452,5 @@ def _result(mach, design, mhd, out, config: EngineConfig) -> EngineResult:
                          "nozzle_closed": config.nozzle_closed_steps,
                          "nozzle_open": config.nozzle_open_steps}}
     return EngineResult(mach=mach, mhd=mhd, **design, **{k: out.get(k) for k in SCALARS},
-                        stations=stations, forces=forces, profiles=profiles, options=options)
+                        stations=stations, forces=forces, profiles=profiles, options=options,
+                        generator_profiles=generator_profiles)
