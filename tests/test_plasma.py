@@ -12,12 +12,12 @@ from mhdscram.gas import plasma
 from mhdscram.gas.equilibrium import complete_products, hydrogen_air_elements, species_for
 from mhdscram.gas.plasma import (CROSS_SECTION_FITS, FIT_RANGE, cross_section,
                                  electron_transport, number_densities, plasma_properties)
-from mhdscram.gas.species import STANDARD_PRESSURE
 
 ct = pytest.importorskip("cantera")
 
 EPSILON0 = 8.8541878128e-12  # vacuum permittivity [F/m] (CODATA 2018)
 EV = 11604.518  # kelvin per electronvolt (e / k)
+NASA_STANDARD_PRESSURE = 1e5  # [Pa]: the NASA Glenn standard state, 1 bar
 
 
 def test_coulomb_constants_from_first_principles():
@@ -94,15 +94,16 @@ def cantera_gas():
     """Ideal gas of the equilibrium model's species, with the same NASA Glenn data.
 
     Cantera reads nasa_gas.yaml's entropies as given at 1 atm (its default reference
-    pressure); the NASA Glenn polynomials are for a 1 bar standard state, as
-    mhdscram.gas.species has them, so the reference pressure is set to that here.
+    pressure); the NASA Glenn polynomials are for a 1 bar standard state, so the reference
+    pressure is set to 1e5 Pa here, written out (not the module's own constant: a model
+    whose standard state slipped to 1 atm would otherwise be checked against itself).
     """
     names = {TO_CANTERA.get(s, s) for s in species_for("K") + species_for("Cs")}
     species = []
     for s in ct.Species.list_from_file("nasa_gas.yaml"):
         if s.name in names:
             t = s.thermo
-            s.thermo = ct.NasaPoly2(t.min_temp, t.max_temp, STANDARD_PRESSURE, t.coeffs)
+            s.thermo = ct.NasaPoly2(t.min_temp, t.max_temp, NASA_STANDARD_PRESSURE, t.coeffs)
             species.append(s)
     return ct.Solution(thermo="ideal-gas", species=species)
 

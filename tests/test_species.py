@@ -5,13 +5,16 @@ import numpy as np
 import pytest
 
 from mhdscram.gas import species as sp
-from mhdscram.gas.species import (SPECIES, STANDARD_PRESSURE, mixture_cp, mixture_enthalpy,
+from mhdscram.gas.species import (SPECIES, mixture_cp, mixture_enthalpy,
                                   mixture_entropy, mixture_gibbs, molar_mass, species_cp,
                                   species_enthalpy, species_entropy, species_gibbs)
 
 ct = pytest.importorskip("cantera")
 
 CANTERA_NAME = {"e-": "Electron"}
+NASA_STANDARD_PRESSURE = 1e5
+"""[Pa]: the NASA Glenn standard state, 1 bar, written out for the Cantera references (the
+module's own constant would check a standard state slipped to 1 atm against itself)."""
 # both ranges, either side of the 1000 K switch, and the ends of the 300-5000 K fits
 TEMPERATURES = (300.0, 650.0, 999.999, 1000.001, 1700.0, 2800.0, 4000.0, 5000.0)
 
@@ -31,7 +34,7 @@ def cantera_solution(names):
         low, high = rows[0], rows[-1]
         t_mid = s.temperature_ranges[1] if len(rows) == 2 else s.temperature_ranges[-1]
         thermo = ct.NasaPoly2(s.temperature_ranges[0], s.temperature_ranges[-1],
-                              STANDARD_PRESSURE, [t_mid, *high, *low])
+                              NASA_STANDARD_PRESSURE, [t_mid, *high, *low])
         composition = dict(s.elements)
         if s.charge:
             composition["E"] = -s.charge
