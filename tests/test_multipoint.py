@@ -164,3 +164,12 @@ def test_the_m8_m10_two_point_case_solves_with_exit_0(tmp_path, capsys):
     assert data["success"] and data["feasible_exact"] and data["violated"] == []
     for v in data["variables"]:
         assert v["lower"] <= v["value"] <= v["upper"], v
+
+
+@pytest.mark.parametrize("machs", ["[8, 10, 8]", "[8, 10, 8.0]", "[10.0, 10, 12]"])
+def test_a_schedule_listing_a_mach_number_twice_is_refused(machs):
+    """A repeated Mach number would count that point twice in the weighted mean."""
+    text = DESIGN.read_text().replace("machs: [8, 10, 12]", f"machs: {machs}")
+    assert multipoint_from_text(DESIGN.read_text(), "ok.yaml").machs == (8, 10, 12)
+    lines = "\n".join(_issues(text))
+    assert "bad.yaml:11: flight.machs: lists a Mach number twice" in lines
