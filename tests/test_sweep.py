@@ -277,7 +277,31 @@ def test_jobs_2_really_runs_in_worker_processes(tmp_path, monkeypatch):
     assert len(submitted) >= 2 and sum(submitted) == 4
 
 
+HOLD_POINTS = """
+import os
+import time
+
+from mhdscram.studies import sweep
+
+_evaluate_row = sweep._evaluate_row
+
+
+def _held(inputs):
+    if inputs["magnetic_field"] > float(os.environ["MHDSCRAM_TEST_HOLD_ABOVE"]):
+        time.sleep(3600.0)  # a point still running when Ctrl-C comes
+    return _evaluate_row(inputs)
+
+
+sweep._evaluate_row = _held
+"""
+
+
 def test_sigint_stops_a_parallel_sweep_at_once_and_it_resumes(tmp_path):
+    """Ctrl-C while both workers are busy: exit 130 at once, no worker left, the finished
+    points kept and reused. Deterministic: the workers (spawned, so patched through a
+    sitecustomize on their PYTHONPATH) finish the first two points and then hold every
+    later one, so the sweep cannot end before the interrupt and exactly two points are
+    in the journal when it comes."""
     import os
     import signal
     import subprocess
@@ -286,23 +310,30 @@ def test_sigint_stops_a_parallel_sweep_at_once_and_it_resumes(tmp_path):
 
     path = tmp_path / "long.yaml"
     path.write_text("schema_version: 1\nname: long\nmode: evaluate\nbase: {mach: 10}\n"
-                    "parameters:\n  magnetic_field: {start: 0.0, stop: 1.0, num: 400}\n")
+                    "parameters:\n  magnetic_field: {start: 0.0, stop: 1.0, num: 6}\n")
+    hook = tmp_path / "hook"
+    hook.mkdir()
+    (hook / "sitecustomize.py").write_text(HOLD_POINTS)
+    env = {**os.environ, "MHDSCRAM_TEST_HOLD_ABOVE": "0.3",
+           "PYTHONPATH": os.pathsep.join([str(hook)] + [p for p in sys.path if p])}
     out = tmp_path / "out"
     run = subprocess.Popen([sys.executable, "-m", "mhdscram", "sweep", str(path), "-o", str(out),
                             "--jobs", "2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                           text=True, start_new_session=True)
+                           text=True, start_new_session=True, env=env)
     journal = out / "points.jsonl"
-    deadline = time.monotonic() + 180.0
+    deadline = time.monotonic() + 300.0
     while time.monotonic() < deadline and run.poll() is None and not (
             journal.exists() and len(journal.read_text().splitlines()) >= 2):
         time.sleep(0.2)
     assert run.poll() is None, run.communicate()
+    time.sleep(0.5)  # the workers are now inside the held points
     os.killpg(run.pid, signal.SIGINT)  # as Ctrl-C in a terminal: the whole group
     start = time.monotonic()
     _, err = run.communicate(timeout=30.0)
     assert time.monotonic() - start < 15.0
     assert run.returncode == 130 and "run the same command again to resume" in err
     assert "Traceback" not in err
+
     def group_alive():
         try:
             os.killpg(run.pid, 0)
@@ -314,10 +345,9 @@ def test_sigint_stops_a_parallel_sweep_at_once_and_it_resumes(tmp_path):
     while group_alive() and time.monotonic() < deadline:
         time.sleep(0.1)
     assert not group_alive()  # no worker left behind
-    kept = len(journal.read_text().splitlines())
-    s = load_sweep(path)
-    resumed = run_sweep(s, out, progress=False)
-    assert resumed.reused == kept and resumed.computed == 400 - kept
+    assert len(journal.read_text().splitlines()) == 2
+    resumed = run_sweep(load_sweep(path), out, progress=False)
+    assert (resumed.reused, resumed.computed) == (2, 4)
 
 
 def test_the_resume_key_holds_the_base_problem_and_every_chain_predecessor():
