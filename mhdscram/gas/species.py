@@ -3,7 +3,7 @@
 The data file ``mhdscram/data/nasa_species.yaml`` carries, for every species
 of the equilibrium and plasma models (H2, O2, N2, H2O, OH, H, O, NO, N, HO2,
 the potassium and caesium species and the ions e-, OH-, O-, K+, Cs+, KOH+,
-CsOH+), the NASA polynomials of McBride, Gordon and Reno (NASA TM-4513, the
+CsOH+) and H2O2 of the kinetics (:mod:`mhdscram.gas.kinetics`), the NASA polynomials of McBride, Gordon and Reno (NASA TM-4513, the
 7-coefficient form of the NASA Glenn database) as Cantera's ``nasa_gas.yaml``
 carries them. Per species, in each temperature range (NASA TM-4513 eqs. 1-3)::
 
