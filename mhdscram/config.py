@@ -60,7 +60,10 @@ class EngineConfig:
     chemistry : ``"frozen"`` (default: complete H2 + O2/2 -> H2O at the burn rate,
         frozen composition afterwards) or ``"equilibrium"`` (shifting equilibrium through
         combustor, generator and nozzle, formation enthalpies in the energy equation, so
-        it needs ``enthalpy="thermally_perfect"``; :mod:`mhdscram.gas.shifting`).
+        it needs ``enthalpy="thermally_perfect"``; :mod:`mhdscram.gas.shifting`), or
+        ``"finite_rate"`` (the kinetics of Burke et al. 2012 reacts what the burn law has
+        mixed, marched with ROS2 steps; also ``enthalpy="thermally_perfect"``;
+        :mod:`mhdscram.gas.finite_rate`).
     seed : ``"K"`` (default) or ``"Cs"``: the seed element of ``conductivity_model="seeded"``
         (sigma and beta from the local plasma; the design input ``seed_mass_fraction``).
     hall_parameter_per_tesla : float or None
@@ -142,8 +145,10 @@ class EngineConfig:
                 f"enthalpy must be 'thesis' or 'thermally_perfect', not {self.enthalpy!r}")
         if self.formulation not in ("exact", "smooth"):
             raise ValueError(f"formulation must be 'exact' or 'smooth', not {self.formulation!r}")
-        if self.chemistry.equilibrium and self.enthalpy != "thermally_perfect":
-            raise ValueError("chemistry='equilibrium' needs enthalpy='thermally_perfect': its "
+        if (self.chemistry.equilibrium or self.chemistry.finite_rate) \
+                and self.enthalpy != "thermally_perfect":
+            raise ValueError(f"chemistry={self._chemistry_name()!r} needs "
+                             "enthalpy='thermally_perfect': its "
                              "energy equation carries the heats of formation (h = integral of "
                              "Cp dT plus h_f), which the thesis' h = Cp T cannot represent")
         for f in fields(self):
@@ -163,6 +168,10 @@ class EngineConfig:
                 not self.magnet_specific_stored_energy > 0:
             raise ValueError("magnet_specific_stored_energy must be positive [J/kg], got "
                              f"{self.magnet_specific_stored_energy!r}")
+
+    def _chemistry_name(self) -> str:
+        return next(name for name, model in CHEMISTRY_MODELS.items()
+                    if isinstance(self.chemistry, model))
 
     @property
     def sonic_guard(self) -> SonicFloor | None:

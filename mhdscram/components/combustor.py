@@ -20,11 +20,12 @@ from .. import numerics as nx
 from ..flow import quasi1d as q1d
 from ..config import EngineConfig
 from ..flow.state import FlowState
+from ..gas.finite_rate import injected
 from ..gas.shifting import composition_slope, reacting_composition
 from ..gas.thermo import Mixture
 from ..flow.walls import closed_duct_walls
-from .duct import (COMPOSITION_SIZE, DuctResult, Parameters, duct_result, gas_from_moles,
-                   gas_kind, gas_moles)
+from .duct import (COMPOSITION_SIZE, DuctResult, Parameters, SeededGas, duct_result,
+                   gas_from_moles, gas_kind, gas_moles, march_layout, reaction_sources)
 
 PARAMETERS = Parameters((("moles", COMPOSITION_SIZE), ("fuel_moles", 1), ("burn_rate", 1),
                          ("heat_of_combustion", 1), ("tan_angle", 1)))
@@ -66,6 +67,34 @@ def _reacting(kind, nu0, eta, T=None, P=None):
                           list(reacting_composition(nu0[:4], eta)) + list(nu0[4:]), T, P)
 
 
+def _finite_rate_kind(config, kind):
+    """The march's gas kind with finite-rate chemistry (the seed record kept)."""
+    base = injected((0.0,) * 4, config.chemistry.mechanism, config.chemistry.integrator).key()
+    return ("seeded", kind[1], base) if kind[0] == "seeded" else base
+
+
+def _finite_rate_gas(config, kind, nu0, rows=None):
+    """The finite-rate gas of composition ``rows`` (the march's; default: at injection)."""
+    gas = injected(nu0, config.chemistry.mechanism, config.chemistry.integrator)
+    gas = gas if rows is None else gas.with_moles(rows)
+    return SeededGas(gas, kind[1], nu0[4]) if kind[0] == "seeded" else gas
+
+
+def _finite_rate_reaction(config, effects, kind, q, deta, y):
+    """(gas, 0, R'/R, hc', row rates): the kinetics reacts the mixture, and the burn law
+    moves n_f d eta_b of fuel from the unmixed row into its H2 (R and h do not change by
+    that move). The heat release is the formation enthalpies', as in equilibrium
+    (``effects.heat_release``)."""
+    rows = [y[i] for i in range(q1d.N_STATE, y.numel())]
+    gas = _finite_rate_gas(config, kind, q["moles"], rows)
+    if not effects.heat_release:
+        return gas, 0.0, 0.0, 0.0, (0.0,) * len(rows)
+    rates, r_log, h_comp = reaction_sources(gas, y[0], y[1], y[2])
+    mixing = 1e3 * q["moles"][2] * deta
+    moved = {config.chemistry.mixing_row: mixing, len(rows) - 1: -mixing}
+    return gas, 0.0, r_log, h_comp, tuple(r + moved.get(k, 0.0) for k, r in enumerate(rates))
+
+
 def _frozen_reaction(config, effects, kind, q, burned, deta, T, P):
     """(gas, heat release q_comb d eta_b, R'/R, hc') of the thesis' complete reaction."""
     dnu = config.chemistry.reaction_moles(q["fuel_moles"])
@@ -94,12 +123,18 @@ def _build(config: EngineConfig, effects: CombustorEffects, kind):
     floor = config.sonic_guard
     softness = config.wall_heat_softness if config.smooth else None
     reaction = _equilibrium_reaction if config.chemistry.equilibrium else _frozen_reaction
+    finite_rate = config.chemistry.finite_rate
 
     def rhs(y, p):
         u, T, P, A, x = y[0], y[1], y[2], y[3], y[4]
         q = PARAMETERS.unpack(p)
         burned, deta = config.chemistry.burning(x, q["burn_rate"])
-        gas, release, r_log, h_comp = reaction(config, effects, kind, q, burned, deta, T, P)
+        composition = ()
+        if finite_rate:
+            gas, release, r_log, h_comp, composition = _finite_rate_reaction(
+                config, effects, kind, q, deta, y)
+        else:
+            gas, release, r_log, h_comp = reaction(config, effects, kind, q, burned, deta, T, P)
         q_wall, drag = closed_duct_walls(
             gas, u, T, A, width=width, friction_coefficient=config.combustor_friction_coefficient,
             wall_temperature=config.combustor_wall_temperature,
@@ -107,9 +142,11 @@ def _build(config: EngineConfig, effects: CombustorEffects, kind):
             heat=effects.wall_heat, friction=effects.friction)
         area_rate = width * q["tan_angle"] if effects.area_change else 0.0
         sources = q1d.Sources(q_wall + release, -drag, area_rate / A, r_log, h_comp)
-        return q1d.Rates(sources, gas, area_rate=area_rate, wall_heat=q_wall)
+        return q1d.Rates(sources, gas, area_rate=area_rate, wall_heat=q_wall,
+                         composition=composition)
 
-    return q1d.build_march("combustor", rhs, PARAMETERS.size, floor, config.jit)
+    layout = march_layout(_finite_rate_kind(config, kind)) if finite_rate else {}
+    return q1d.build_march("combustor", rhs, PARAMETERS.size, floor, config.jit, **layout)
 
 
 def combustor(inflow: FlowState, *, mass_flow, burn_velocity, fuel_moles=0.0, angle=0.0,
@@ -136,12 +173,17 @@ def combustor(inflow: FlowState, *, mass_flow, burn_velocity, fuel_moles=0.0, an
                              lambda: _build(config, effects, kind))
     p = PARAMETERS.pack(moles=nu0, fuel_moles=fuel_moles, burn_rate=rate,
                         heat_of_combustion=q, tan_angle=nx.tan(angle))
-    states = q1d.march(march, q1d.initial_state(inflow, inflow.area),
+    start = q1d.initial_state(inflow, inflow.area)
+    if config.chemistry.finite_rate:
+        start += list(_finite_rate_gas(config, kind, nu0).marched)
+    states = q1d.march(march, start,
                        config.geometry.combustor_length if length is None else length,
                        config.combustor_steps if steps is None else steps, p)
 
     def gas_along(x):
         burned = config.chemistry.burning(x, rate)[0]
+        if config.chemistry.finite_rate:  # its composition: the marched rows
+            return _finite_rate_gas(config, kind, nu0)
         if config.chemistry.equilibrium:
             return _reacting(kind, nu0, burned)
         return _composition(kind, nu0, config.chemistry.reaction_moles(fuel_moles), burned)

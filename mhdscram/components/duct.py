@@ -5,8 +5,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable
 
-from ..flow.quasi1d import STATE
+from ..flow.quasi1d import N_STATE, STATE
 from ..flow.state import FlowState
+from ..gas.finite_rate import FiniteRateGas
+from ..gas.kinetics import load_mechanism
 from ..gas.shifting import EquilibriumGas
 from ..gas.thermo import Mixture
 
@@ -59,6 +61,8 @@ def gas_moles(gas):
         return tuple(gas.specific_moles) + seed
     if isinstance(gas, EquilibriumGas):
         return tuple(gas.composition) + seed
+    if isinstance(gas, FiniteRateGas):  # its composition is marched (``marched`` rows)
+        return (0.0,) * 4 + seed
     return (0.0,) * 4 + seed
 
 
@@ -72,7 +76,56 @@ def gas_from_moles(kind, moles, temperature=None, pressure=None):
         return Mixture.from_specific_moles(list(moles[:4]), kind[1])
     if isinstance(kind, tuple) and kind[0] == "equilibrium":
         return EquilibriumGas(tuple(moles[:4]), temperature, pressure)
+    if isinstance(kind, tuple) and kind[0] == "finite_rate":  # its rows: :func:`with_rows`
+        return FiniteRateGas((), 0.0, kind[1], kind[2])
     return kind
+
+
+def _base_kind(kind):
+    return kind[2] if isinstance(kind, tuple) and kind[0] == "seeded" else kind
+
+
+def march_layout(kind) -> dict:
+    """:func:`~mhdscram.flow.quasi1d.build_march`'s ``extra_rows`` and ``scheme`` for a gas
+    kind: a finite-rate gas marches its species and unmixed fuel with its stiff integrator
+    (CVODES or ROS2); others nothing more (RK4)."""
+    base = _base_kind(kind)
+    if isinstance(base, tuple) and base[0] == "finite_rate":
+        return {"extra_rows": len(load_mechanism(base[1]).species) + 1, "scheme": base[2]}
+    return {}
+
+
+def with_rows(gas, rows):
+    """A finite-rate gas (seeded or not) given its reacting composition ``rows``; any other
+    gas unchanged."""
+    if isinstance(gas, SeededGas):
+        return SeededGas(with_rows(gas.gas, rows), gas.seed, gas.seed_moles)
+    return gas.with_moles(rows) if isinstance(gas, FiniteRateGas) else gas
+
+
+def _rows(states, column=None):
+    """The composition rows of marched ``states`` (all stations, or one ``column``)."""
+    count = states.shape[0] - N_STATE
+    pick = (lambda i: states[N_STATE + i, :]) if column is None else \
+        (lambda i: states[N_STATE + i, column])
+    return tuple(pick(i) for i in range(count))
+
+
+def gas_from_state(kind, moles, y):
+    """The gas at a march state ``y`` (SX column): :func:`gas_from_moles` at its (T, P),
+    with its composition rows for a finite-rate gas."""
+    gas = gas_from_moles(kind, moles, y[1], y[2])
+    return with_rows(gas, [y[i] for i in range(N_STATE, y.numel())])
+
+
+def reaction_sources(gas, velocity, temperature, pressure):
+    """(composition rates dn_k/dx, R'/R, hc') of a finite-rate gas' kinetics at a station
+    (:mod:`mhdscram.gas.finite_rate`); ((), 0, 0) for any other gas."""
+    base = base_gas(gas)
+    if not isinstance(base, FiniteRateGas):
+        return (), 0.0, 0.0
+    rates = base.reaction_rates(temperature, pressure, velocity)
+    return (rates, *base.composition_rates(rates, temperature))
 
 
 def _at_state(gas, temperature, pressure):
@@ -139,8 +192,8 @@ class DuctResult:
 
     def profile_states(self) -> FlowState:
         """A FlowState whose fields are rows: the state at every marched station."""
-        gas = _at_state(self.gas_along(self.row("x")), self.row("temperature"),
-                        self.row("pressure"))
+        gas = with_rows(_at_state(self.gas_along(self.row("x")), self.row("temperature"),
+                                  self.row("pressure")), _rows(self.states))
         return FlowState(self.row("pressure"), self.row("temperature"), self.row("velocity"),
                          gas, self.row("area"))
 
@@ -158,9 +211,10 @@ def duct_result(states, inflow: FlowState, gas_along: Callable, mass_flow,
     outflow = FlowState(exit_column[STATE.index("pressure")],
                         exit_column[STATE.index("temperature")],
                         exit_column[STATE.index("velocity")],
-                        _at_state(gas_along(exit_column[STATE.index("x")]),
-                                  exit_column[STATE.index("temperature")],
-                                  exit_column[STATE.index("pressure")]),
+                        with_rows(_at_state(gas_along(exit_column[STATE.index("x")]),
+                                            exit_column[STATE.index("temperature")],
+                                            exit_column[STATE.index("pressure")]),
+                                  _rows(states, -1)),
                         exit_column[STATE.index("area")])
     f = momentum_force(mass_flow, inflow, outflow) if force is None else force(outflow)
     return DuctResult(inflow, outflow, states, gas_along, mass_flow, f)

@@ -26,8 +26,8 @@ from ..flow import quasi1d as q1d
 from ..config import EngineConfig
 from ..flow.state import FlowState
 from ..flow.walls import closed_duct_walls
-from .duct import (COMPOSITION_SIZE, DuctResult, Parameters, duct_result, gas_from_moles,
-                   gas_kind, gas_moles)
+from .duct import (COMPOSITION_SIZE, DuctResult, Parameters, duct_result, gas_from_state,
+                   gas_kind, gas_moles, march_layout, reaction_sources)
 
 PARAMETERS = Parameters((("moles", COMPOSITION_SIZE), ("conductivity", 1),
                          ("magnetic_field", 1), ("load_factor", 1), ("tan_angle", 1)))
@@ -53,7 +53,7 @@ def _build(config: EngineConfig, effects: GeneratorEffects, kind):
     def rhs(y, p):
         u, T, P, A = y[0], y[1], y[2], y[3]
         q = PARAMETERS.unpack(p)
-        gas = gas_from_moles(kind, q["moles"], T, P)
+        gas = gas_from_state(kind, q["moles"], y)
         sigma, beta = config.conductivity_model.transport(gas, P, T, q["conductivity"],
                                                           q["magnetic_field"])
         dq_em, dw_em = config.electrodes.rates(u, gas.density(P, T), sigma, beta,
@@ -66,11 +66,14 @@ def _build(config: EngineConfig, effects: GeneratorEffects, kind):
             recovery_factor=config.recovery_factor, softness=softness,
             heat=effects.wall_heat, friction=effects.friction)
         area_rate = width * q["tan_angle"] if effects.area_change else 0.0
-        sources = q1d.Sources(heat=dq_em + q_wall, force=dw_em - drag, area_log=area_rate / A)
+        composition, r_log, h_comp = reaction_sources(gas, u, T, P)
+        sources = q1d.Sources(heat=dq_em + q_wall, force=dw_em - drag, area_log=area_rate / A,
+                              gas_constant_log=r_log, enthalpy_composition=h_comp)
         return q1d.Rates(sources, gas, area_rate=area_rate, wall_heat=q_wall, em_heat=dq_em,
-                         em_work=dw_em)
+                         em_work=dw_em, composition=composition)
 
-    return q1d.build_march("generator", rhs, PARAMETERS.size, floor, config.jit)
+    return q1d.build_march("generator", rhs, PARAMETERS.size, floor, config.jit,
+                           **march_layout(kind))
 
 
 def generator(inflow: FlowState, *, mass_flow, magnetic_field, load_factor, conductivity,

@@ -23,7 +23,10 @@ wiring, equilibrium chemistry) is a new class, not an edit of the marches:
     ``burning(x, rate)`` (eta_b and d eta_b/dx [1/m] at x [m]), ``equilibrium`` (bool).
     Default :class:`FrozenChemistry`: H2 + O2/2 -> H2O completes at the thesis' burn rate,
     then the composition is frozen; :class:`EquilibriumChemistry`: shifting equilibrium of
-    the air and the fuel the burn law has let in (:mod:`mhdscram.gas.shifting`).
+    the air and the fuel the burn law has let in (:mod:`mhdscram.gas.shifting`);
+    :class:`FiniteRateChemistry` (``finite_rate``): the kinetics of a mechanism reacts
+    the air and the fuel the burn law has let in, marched through combustor, generator
+    and nozzle (:mod:`mhdscram.gas.finite_rate`).
 
 Each model is a frozen dataclass: hashable, since the configuration keys the built
 functions. Every method takes floats or CasADi expressions.
@@ -38,6 +41,7 @@ from typing import ClassVar
 from .. import numerics as nx
 from ..gas import plasma, shifting
 from ..gas.equilibrium import SEEDS
+from ..gas.kinetics import DEFAULT_MECHANISM, load_mechanism
 from . import electrodes
 from .duct import SeededGas
 
@@ -86,7 +90,7 @@ class SeededConductivity:
         if not isinstance(gas, SeededGas) or gas.seed != self.seed:
             raise TypeError(f"seeded conductivity needs a gas carrying {self.seed} seed atoms")
         base = gas.gas
-        elements = (base.elements() if isinstance(base, shifting.EquilibriumGas)
+        elements = (base.elements() if hasattr(base, "elements")  # equilibrium, finite rate
                     else shifting.mixture_elements(base.specific_moles))
         elements[self.seed] = gas.seed_moles
         return shifting.EquilibriumGas(
@@ -158,6 +162,7 @@ class _BurnLaw:
     """The thesis' burn law: eta_b = 1 - exp(-rate x) (eq. 4.3.14, rate = alpha / (u_B tau))."""
 
     equilibrium: ClassVar[bool] = False
+    finite_rate: ClassVar[bool] = False
 
     def burning(self, x, rate):
         """(eta_b(x) [-], d eta_b/dx [1/m])."""
@@ -185,10 +190,37 @@ class EquilibriumChemistry(_BurnLaw):
     equilibrium: ClassVar[bool] = True
 
 
-CHEMISTRY_MODELS = {"frozen": FrozenChemistry, "equilibrium": EquilibriumChemistry}
+@dataclass(frozen=True)
+class FiniteRateChemistry(_BurnLaw):
+    """Finite-rate chemistry (:mod:`mhdscram.gas.finite_rate`): the burn law is the rate at
+    which the fuel mixes into the reacting mixture, whose species the kinetics of
+    ``mechanism`` (:mod:`mhdscram.gas.kinetics`) reacts at the local state through
+    combustor, generator and nozzle; the fuel not yet mixed is carried inertly beside it
+    (docs/model-notes.md, "Finite-rate chemistry in the marches")."""
+
+    finite_rate: ClassVar[bool] = True
+    mechanism: str = DEFAULT_MECHANISM
+    integrator: str = "cvodes"
+    """``"cvodes"`` (CVODES between the march's stations, the default) or ``"rosenbrock"``
+    (ROS2 steps; docs/model-notes.md compares them)."""
+
+    def __post_init__(self):
+        if self.integrator not in ("cvodes", "rosenbrock"):
+            raise ValueError(f"integrator must be 'cvodes' or 'rosenbrock', not "
+                             f"{self.integrator!r}")
+
+    @property
+    def mixing_row(self) -> int:
+        """Position of H2, the fuel the burn law mixes in, in the mechanism's species."""
+        return load_mechanism(self.mechanism).index("H2")
+
+
+CHEMISTRY_MODELS = {"frozen": FrozenChemistry, "equilibrium": EquilibriumChemistry,
+                    "finite_rate": FiniteRateChemistry}
 """The chemistry models by the ``EngineConfig.chemistry`` string."""
 
 
 __all__ = ["CHEMISTRY_MODELS", "CONDUCTIVITY_MODELS", "ConstantConductivity", "ContinuousFaraday",
-           "ELECTRODES", "EquilibriumChemistry", "FrozenChemistry", "HallGenerator",
+           "ELECTRODES", "EquilibriumChemistry", "FiniteRateChemistry", "FrozenChemistry",
+           "HallGenerator",
            "SeededConductivity", "SegmentedFaraday"]

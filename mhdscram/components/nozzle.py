@@ -25,8 +25,8 @@ from ..flow import quasi1d as q1d
 from ..config import EngineConfig
 from ..flow.state import FlowState
 from ..flow.walls import closed_duct_perimeter_over_area, friction_rate
-from .duct import (COMPOSITION_SIZE, DuctResult, Parameters, duct_result, gas_from_moles,
-                   gas_kind, gas_moles)
+from .duct import (COMPOSITION_SIZE, DuctResult, Parameters, duct_result, gas_from_state,
+                   gas_kind, gas_moles, march_layout, reaction_sources)
 
 
 @dataclass(frozen=True)
@@ -100,15 +100,18 @@ def _build_closed(config: EngineConfig, effects: NozzleEffects, kind):
     def rhs(y, p):
         u, A = y[0], y[3]
         q = CLOSED.unpack(p)
-        gas = gas_from_moles(kind, q["moles"], y[1], y[2])
+        gas = gas_from_state(kind, q["moles"], y)
         area_rate = width * q["slope"] if effects.expansion else 0.0
         drag = friction_rate(
             u, friction_coefficient=config.nozzle_friction_coefficient,
             perimeter_over_area=closed_duct_perimeter_over_area(A, width)) if effects.friction else 0.0
-        return q1d.Rates(q1d.Sources(force=-drag, area_log=area_rate / A), gas,
-                         area_rate=area_rate)
+        composition, r_log, h_comp = reaction_sources(gas, u, y[1], y[2])
+        return q1d.Rates(q1d.Sources(force=-drag, area_log=area_rate / A,
+                                     gas_constant_log=r_log, enthalpy_composition=h_comp),
+                         gas, area_rate=area_rate, composition=composition)
 
-    return q1d.build_march("nozzle_closed", rhs, CLOSED.size, floor, config.jit)
+    return q1d.build_march("nozzle_closed", rhs, CLOSED.size, floor, config.jit,
+                           **march_layout(kind))
 
 
 def _build_open(config: EngineConfig, effects: NozzleEffects, kind):
@@ -118,17 +121,21 @@ def _build_open(config: EngineConfig, effects: NozzleEffects, kind):
     def rhs(y, p):
         u, T, P, A = y[0], y[1], y[2], y[3]
         q = OPEN.unpack(p)
-        gas = gas_from_moles(kind, q["moles"], T, P)
+        gas = gas_from_state(kind, q["moles"], y)
         slope = q["slope"]
         theta = plume_deflection(gas.mach(T, u), P, gas.gamma(T), q["mach0"], q["pressure0"],
                                  q["gamma0"])
         area_rate = width * (slope + nx.tan(theta)) if effects.expansion else 0.0
         drag = friction_rate(u, friction_coefficient=config.nozzle_friction_coefficient,
                              perimeter_over_area=width / A) if effects.friction else 0.0
-        return q1d.Rates(q1d.Sources(force=-drag, area_log=area_rate / A), gas,
-                         area_rate=area_rate, top_force=P * width * slope)
+        composition, r_log, h_comp = reaction_sources(gas, u, T, P)
+        return q1d.Rates(q1d.Sources(force=-drag, area_log=area_rate / A,
+                                     gas_constant_log=r_log, enthalpy_composition=h_comp),
+                         gas, area_rate=area_rate, top_force=P * width * slope,
+                         composition=composition)
 
-    return q1d.build_march("nozzle_open", rhs, OPEN.size, floor, config.jit)
+    return q1d.build_march("nozzle_open", rhs, OPEN.size, floor, config.jit,
+                           **march_layout(kind))
 
 
 @dataclass(frozen=True, eq=False)

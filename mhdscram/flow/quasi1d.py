@@ -163,6 +163,9 @@ class Rates:
     em_heat: object = 0.0
     em_work: object = 0.0
     top_force: object = 0.0
+    composition: tuple = ()
+    """d/dx of the composition rows the march carries after the STATE rows (a gas of
+    finite-rate chemistry, :mod:`mhdscram.gas.finite_rate`; none otherwise)."""
 
 
 def state_rates(y, p, rhs: Callable, sonic_floor=None):
@@ -170,7 +173,7 @@ def state_rates(y, p, rhs: Callable, sonic_floor=None):
     r: Rates = rhs(y, p)
     du, dT, dP = flow_derivatives(r.gas, y[0], y[1], y[2], r.sources, sonic_floor)
     return nx.stack([du, dT, dP, r.area_rate, 1.0, r.wall_heat, r.em_heat, r.em_work,
-                     r.top_force])
+                     r.top_force, *r.composition])
 
 
 def compiler_available() -> bool:
@@ -182,27 +185,58 @@ def _jit_options(compile_step: bool) -> dict:
     return cache.jit_options() if compile_step else {}
 
 
-def _rk4_step(name, rhs, n_param, sonic_floor, compile_step=False):
-    y = ca.SX.sym("y", N_STATE)
+ROSENBROCK_GAMMA = 1.0 + 1.0 / math.sqrt(2.0)
+"""gamma of the ROS2 scheme (Verwer, Spee, Blom and Hundsdorfer, SIAM J. Sci. Comput. 20
+(1999) 1456): L-stable for this value."""
+
+
+def _rk4(f, y, h):
+    """One classical Runge-Kutta step."""
+    k1 = f(y)
+    k2 = f(y + 0.5 * h * k1)
+    k3 = f(y + 0.5 * h * k2)
+    k4 = f(y + h * k3)
+    return y + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+
+
+def _rosenbrock(f, y, h):
+    """One step of ROS2, the second-order L-stable Rosenbrock scheme (linearly implicit:
+    one linear solve with W = I - gamma h J per stage, J = df/dy exact by AD, no
+    iteration), for stiff rows such as finite-rate chemistry::
+
+        W k1 = f(y),   W k2 = f(y + h k1) - 2 k1,   y+ = y + h (3 k1 + k2) / 2
+
+    It keeps every linear invariant of f (element totals) to round-off."""
+    f0 = f(y)
+    W = ca.SX.eye(y.numel()) - ROSENBROCK_GAMMA * h * ca.jacobian(f0, y)
+    k1 = ca.solve(W, f0)
+    k2 = ca.solve(W, f(y + h * k1) - 2.0 * k1)
+    return y + h * (1.5 * k1 + 0.5 * k2)
+
+
+SCHEMES = {"rk4": _rk4, "rosenbrock": _rosenbrock}
+"""The march's one-step schemes: RK4 (every gas of fixed or equilibrium composition) and
+ROS2 (finite-rate chemistry)."""
+
+
+def _one_step(name, rhs, n_param, sonic_floor, compile_step=False, extra_rows=0,
+              scheme="rk4"):
+    y = ca.SX.sym("y", N_STATE + extra_rows)
     p = ca.SX.sym("p", n_param)
     h = ca.SX.sym("h")
 
     def f(yy):
         return state_rates(yy, p, rhs, sonic_floor)
 
-    k1 = f(y)
-    k2 = f(y + 0.5 * h * k1)
-    k3 = f(y + 0.5 * h * k2)
-    k4 = f(y + h * k3)
     # one node per distinct subexpression: the gas' properties are written once per use
     # (cp in gamma, in dh/dT, in the wall heat, ...); the C compiler merges repeated
     # arithmetic itself but not repeated sin, atan, sqrt, which the plume match is full of
-    y_next = ca.cse(y + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4))
+    y_next = ca.cse(SCHEMES[scheme](f, y, h))
     try:
-        return ca.Function(f"{name}_rk4", [y, h, p], [y_next], _jit_options(compile_step))
+        return ca.Function(f"{name}_{scheme}", [y, h, p], [y_next], _jit_options(compile_step))
     except RuntimeError:  # the compiler failed (or a Ctrl-C stopped it): the virtual
         cache.note_failed_compile()  # machine gives the same numbers; nothing is stored
-        return ca.Function(f"{name}_rk4", [y, h, p], [y_next])
+        return ca.Function(f"{name}_{scheme}", [y, h, p], [y_next])
 
 
 class March:
@@ -215,6 +249,7 @@ class March:
         self.name = name
         self.step = step
         self.n_param = n_param
+        self.n_state = step.size1_in(0)
         self._marches: dict[int, ca.Function] = {}
 
     def __call__(self, steps: int) -> ca.Function:
@@ -229,19 +264,66 @@ class March:
         # docs/performance.md)
         accumulate = self.step.mapaccum(f"{self.name}_steps{steps}", steps, [0], [0],
                                         {"base": max(steps, 2)})
-        y0 = ca.MX.sym("y0", N_STATE)
+        y0 = ca.MX.sym("y0", self.n_state)
         h = ca.MX.sym("h")
         p = ca.MX.sym("p", self.n_param)
         ys = accumulate(y0, ca.repmat(h, 1, steps), ca.repmat(p, 1, steps))
         return ca.Function(f"{self.name}_march{steps}", [y0, h, p], [ca.horzcat(y0, ys)])
 
 
+INTEGRATOR_TOLERANCES = {"reltol": 1e-8, "abstol": 1e-16}
+"""CVODES' tolerances in an :class:`IntegratedMarch` (the state's own units: m/s, K, Pa,
+mol/kg). The absolute one must sit below the radicals' seed amounts of an induction
+(1e-12 mol/kg and less): at 1e-10 the ignition point wanders with the integrator's steps
+and the thermal balance's map T_f -> T_fB is noisy by 1e-3 K (docs/model-notes.md)."""
+
+
+class IntegratedMarch:
+    """The march of :class:`March`'s interface, ``march(steps)`` the ``casadi.Function``
+    ``(y0, h, p) -> Y``, integrated by CVODES (variable-order BDF, Newton iterations on
+    the exact Jacobian; SUNDIALS) instead of fixed steps: Y holds the state at the
+    ``steps`` + 1 stations x = 0, h, ..., steps h, the integration in between taking what
+    steps its tolerances (:data:`INTEGRATOR_TOLERANCES`) need. Derivatives come from
+    CVODES' forward and adjoint sensitivities. Position is mapped onto s in [0, 1]
+    (dy/ds = L dy/dx, L = steps h a parameter), so one right-hand side serves every length."""
+
+    def __init__(self, name: str, rates: ca.Function, n_param: int):
+        self.name = name
+        self.rates = rates
+        self.n_param = n_param
+        self.n_state = rates.size1_in(0)
+        self._marches: dict[int, ca.Function] = {}
+
+    def __call__(self, steps: int) -> ca.Function:
+        if steps not in self._marches:
+            self._marches[steps] = self._build(steps)
+        return self._marches[steps]
+
+    def _build(self, steps: int) -> ca.Function:
+        y = ca.SX.sym("y", self.n_state)
+        q = ca.SX.sym("q", self.n_param + 1)
+        ode = q[-1] * self.rates(y, q[:-1])
+        grid = [i / steps for i in range(1, steps + 1)]
+        solver = ca.integrator(f"{self.name}_cvodes{steps}", "cvodes",
+                               {"x": y, "p": q, "ode": ode}, 0.0, grid, INTEGRATOR_TOLERANCES)
+        y0, h, p = ca.MX.sym("y0", self.n_state), ca.MX.sym("h"), ca.MX.sym("p", self.n_param)
+        ys = solver(x0=y0, p=ca.vertcat(p, steps * h))["xf"]
+        return ca.Function(f"{self.name}_march{steps}", [y0, h, p], [ca.horzcat(y0, ys)])
+
+
 def build_march(name: str, rhs: Callable, n_param: int, sonic_floor=None,
-                compile_step=False) -> March:
+                compile_step=False, extra_rows: int = 0, scheme: str = "rk4"):
     """The :class:`March` of the right-hand side ``rhs``. ``compile_step`` compiles the
     step (an SX function) to C through CasADi's JIT when a compiler is available: same
-    operations, about ten times faster (benchmarks/)."""
-    return March(name, _rk4_step(name, rhs, n_param, sonic_floor, compile_step), n_param)
+    operations, about ten times faster (benchmarks/). ``extra_rows``: composition rows
+    after the STATE rows (their rates are ``Rates.composition``); ``scheme``: one of
+    :data:`SCHEMES`, or ``"cvodes"`` for an :class:`IntegratedMarch`."""
+    if scheme == "cvodes":
+        y, p = ca.SX.sym("y", N_STATE + extra_rows), ca.SX.sym("p", n_param)
+        rates = ca.Function(f"{name}_rates", [y, p], [state_rates(y, p, rhs, sonic_floor)])
+        return IntegratedMarch(name, rates, n_param)
+    return March(name, _one_step(name, rhs, n_param, sonic_floor, compile_step, extra_rows,
+                                 scheme), n_param)
 
 
 def march(built: March, y0, length, steps: int, p):
@@ -256,5 +338,7 @@ def march(built: March, y0, length, steps: int, p):
 
 
 def initial_state(state, area, x=0.0):
-    """State vector at the entry of a component: flow, area, x and zero integrals."""
-    return [state.velocity, state.temperature, state.pressure, area, x, 0.0, 0.0, 0.0, 0.0]
+    """State vector at the entry of a component: flow, area, x and zero integrals, then
+    the composition rows of a gas that carries them (``gas.marched``)."""
+    return [state.velocity, state.temperature, state.pressure, area, x, 0.0, 0.0, 0.0, 0.0,
+            *getattr(state.gas, "marched", ())]

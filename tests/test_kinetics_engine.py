@@ -1,0 +1,97 @@
+"""chemistry="finite_rate" in the engine: the burn law mixes the fuel in, the kinetics of
+Burke et al. (2012) reacts it, marched by CVODES through combustor, generator and nozzle
+(docs/model-notes.md, "Finite-rate chemistry in the marches")."""
+
+import casadi as ca
+import numpy as np
+import pytest
+
+from mhdscram import engine
+from mhdscram.components.combustor import burn_rate
+from mhdscram.config import EngineConfig
+from mhdscram.gas.finite_rate import FiniteRateGas
+from mhdscram.registry import BASE_CASE
+
+CONFIG = EngineConfig(chemistry="finite_rate", enthalpy="thermally_perfect")
+
+
+@pytest.fixture(scope="module")
+def path():
+    return engine.flowpath(12.0, dict(BASE_CASE), CONFIG)
+
+
+def _components(path):
+    return {"combustor": path.combustor, "generator": path.generator,
+            "nozzle_closed": path.nozzle.closed, "nozzle_open": path.nozzle.open}
+
+
+def test_elements_are_conserved_to_1e_10(path):
+    """H, O and N per kg (the reacting rows and the unmixed fuel) at every station of every
+    component equal the injection's to 1e-10 relative (measured 3e-15: a linear invariant,
+    which CVODES' BDF steps keep to round-off)."""
+    start = {e: float(np.asarray(v)[0])
+             for e, v in path.combustor.profile_states().gas.elements().items()}
+    for name, duct in _components(path).items():
+        held = duct.profile_states().gas.elements()
+        for e in "HON":
+            np.testing.assert_allclose(held[e], start[e], rtol=1e-10, atol=0, err_msg=name)
+
+
+def test_energy_balance_holds_to_the_integration_accuracy(path):
+    """h + u^2/2 changes by the wall and electromagnetic heat only (formation enthalpies in
+    h): constant to 1e-7 of h (measured 1.2e-8 with CVODES' 1e-8 relative tolerance)."""
+    for name, duct in _components(path).items():
+        state = duct.profile_states()
+        h = state.gas.h(state.temperature)
+        energy = h + 0.5 * state.velocity**2 - duct.row("wall_heat") - duct.row("em_heat")
+        assert np.max(np.abs(energy - energy[0])) < 1e-7 * np.max(np.abs(h)), name
+
+
+def test_the_mixture_ignites_in_the_generator_at_m12(path):
+    """At the thesis' M12 base case the fuel mixes in the 0.5 m combustor (0.15 ms) but
+    does not ignite there (959 -> 1135 K, the ignition delay at 1100 K and 0.6 bar is
+    about a millisecond); it ignites in the generator (2815 K at its exit): the reading
+    model-notes pins. The fuel still unmixed at the combustor exit is the burn law's."""
+    assert isinstance(path.generator.outflow.gas, FiniteRateGas)
+    assert 1100.0 < path.combustor.outflow.temperature < 1200.0
+    assert 2750.0 < path.generator.outflow.temperature < 2900.0
+    rate = burn_rate(CONFIG, path.inlet.exit.velocity)
+    unmixed = 1e3 * path.mixer.fuel_moles * np.exp(-rate * BASE_CASE["combustor_length"])
+    assert path.combustor.outflow.gas.inert == pytest.approx(unmixed, rel=1e-8)  # burn law
+
+
+def test_outputs_do_not_depend_on_the_station_count(path):
+    """CVODES chooses its own steps: a quarter of the output stations moves the generator's
+    exit temperature and electromagnetic heat by less than 1e-6 (its tolerance's scale)."""
+    config = CONFIG.with_steps(0.25)
+    *_, gen, _ = engine.hot_section(path.inlet.exit, path.inlet.mass_flow, dict(BASE_CASE),
+                                    path.fuel_temperature, config)
+    assert gen.outflow.temperature == pytest.approx(path.generator.outflow.temperature,
+                                                    rel=1e-6)
+    assert gen.integral("em_heat") == pytest.approx(path.generator.integral("em_heat"),
+                                                    rel=1e-6)
+
+
+def test_engine_function_derivatives_equal_central_differences():
+    """d(total Isp, electric power)/dB of the engine function (CVODES' forward sensitivities
+    through the three marches and the thermal balance's implicit function) against central
+    differences of the same function. The step is 1e-2 relative: the outputs carry the
+    integration's noise (3e-4 s of Isp, a thrust less a drag), which spoils smaller steps
+    (1e-4: 47.44 s/T, 1e-3: 47.42, 1e-2: 47.731, 3e-2: 47.729, AD 47.737); within 1e-3."""
+    f = engine.engine_function(12.0, CONFIG)
+    inputs = {k: ca.MX.sym(k) for k in f.name_in()}
+    out = f(**inputs)
+    y = ca.vertcat(out["total_isp"], out["electric_power"])
+    jac = ca.Function("jacobian", list(inputs.values()),
+                      [y, ca.jacobian(y, inputs["magnetic_field"])], list(inputs), ["y", "J"])
+    base = {k: BASE_CASE[k] for k in f.name_in()}
+    derivative = np.array(jac(**base)["J"]).ravel()
+    h = 1e-2 * base["magnetic_field"]
+    values = [np.array([float(f(**{**base, "magnetic_field": base["magnetic_field"] + s * h})[k])
+                        for k in ("total_isp", "electric_power")]) for s in (1, -1)]
+    np.testing.assert_allclose(derivative, (values[0] - values[1]) / (2 * h), rtol=1e-3)
+
+
+def test_finite_rate_needs_the_thermally_perfect_enthalpy():
+    with pytest.raises(ValueError, match="chemistry='finite_rate' needs"):
+        EngineConfig(chemistry="finite_rate")
