@@ -6,8 +6,8 @@ from dataclasses import dataclass, field, fields, replace
 from typing import Literal
 
 from .components.models import (CHEMISTRY_MODELS, CONDUCTIVITY_MODELS, ELECTRODES,
-                                ConstantConductivity, FrozenChemistry, SeededConductivity,
-                                SegmentedFaraday)
+                                ConstantConductivity, FrozenAfterChemistry, FrozenChemistry,
+                                SeededConductivity, SegmentedFaraday)
 from .flow.quasi1d import CHOKED_MARGIN, SonicFloor
 from .gas.equilibrium import SEEDS
 from .gas.fuel import Fuel
@@ -62,8 +62,14 @@ class EngineConfig:
         combustor, generator and nozzle, formation enthalpies in the energy equation, so
         it needs ``enthalpy="thermally_perfect"``; :mod:`mhdscram.gas.shifting`), or
         ``"finite_rate"`` (the kinetics of Burke et al. 2012 reacts what the burn law has
-        mixed, marched with ROS2 steps; also ``enthalpy="thermally_perfect"``;
-        :mod:`mhdscram.gas.finite_rate`).
+        mixed, marched by CVODES; also ``enthalpy="thermally_perfect"``;
+        :mod:`mhdscram.gas.finite_rate`), or ``"frozen_after"`` (shifting equilibrium up
+        to ``freeze_at``, frozen after it).
+    freeze_at : str or None
+        The freezing station of ``chemistry="frozen_after"``: ``"combustor_exit"``
+        (default) or ``"generator_exit"`` (also the nozzle's throat: the nozzle only
+        diverges). Sets ``chemistry`` to ``FrozenAfterChemistry(freeze_at)``; only with
+        that chemistry.
     seed : ``"K"`` (default) or ``"Cs"``: the seed element of ``conductivity_model="seeded"``
         (sigma and beta from the local plasma; the design input ``seed_mass_fraction``).
     hall_parameter_per_tesla : float or None
@@ -98,6 +104,7 @@ class EngineConfig:
     chemistry: FrozenChemistry = field(default_factory=FrozenChemistry)
     seed: Literal["K", "Cs"] = "K"
     hall_parameter_per_tesla: float | None = None
+    freeze_at: str | None = None
     magnet_volume_factor: float = 1.0
     magnet_specific_stored_energy: float | None = None
 
@@ -140,6 +147,11 @@ class EngineConfig:
                              ("chemistry", CHEMISTRY_MODELS)):
             if isinstance(getattr(self, name), str):
                 object.__setattr__(self, name, _model(name, getattr(self, name), models))
+        if self.freeze_at is not None:
+            if not isinstance(self.chemistry, FrozenAfterChemistry):
+                raise ValueError("freeze_at is the freezing station of chemistry='frozen_after'"
+                                 f" only, not of {self._chemistry_name()!r}")
+            object.__setattr__(self, "chemistry", FrozenAfterChemistry(self.freeze_at))
         if self.enthalpy not in ("thesis", "thermally_perfect"):
             raise ValueError(
                 f"enthalpy must be 'thesis' or 'thermally_perfect', not {self.enthalpy!r}")

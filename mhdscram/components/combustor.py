@@ -25,7 +25,8 @@ from ..gas.shifting import composition_slope, reacting_composition
 from ..gas.thermo import Mixture
 from ..flow.walls import closed_duct_walls
 from .duct import (COMPOSITION_SIZE, DuctResult, Parameters, SeededGas, duct_result,
-                   gas_from_moles, gas_kind, gas_moles, march_layout, reaction_sources)
+                   gas_from_moles, gas_kind, gas_moles, leaving, march_layout,
+                   reaction_sources)
 
 PARAMETERS = Parameters((("moles", COMPOSITION_SIZE), ("fuel_moles", 1), ("burn_rate", 1),
                          ("heat_of_combustion", 1), ("tan_angle", 1)))
@@ -188,4 +189,5 @@ def combustor(inflow: FlowState, *, mass_flow, burn_velocity, fuel_moles=0.0, an
             return _reacting(kind, nu0, burned)
         return _composition(kind, nu0, config.chemistry.reaction_moles(fuel_moles), burned)
 
-    return duct_result(states, inflow, gas_along, mass_flow)
+    return leaving(config.chemistry, "combustor", duct_result(states, inflow, gas_along,
+                                                              mass_flow))

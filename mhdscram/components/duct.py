@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Callable
 
 from ..flow.quasi1d import N_STATE, STATE
 from ..flow.state import FlowState
-from ..gas.finite_rate import FiniteRateGas
+from ..gas.finite_rate import FiniteRateGas, FrozenGas, MarchedGas
 from ..gas.kinetics import load_mechanism
 from ..gas.shifting import EquilibriumGas
 from ..gas.thermo import Mixture
@@ -61,7 +61,7 @@ def gas_moles(gas):
         return tuple(gas.specific_moles) + seed
     if isinstance(gas, EquilibriumGas):
         return tuple(gas.composition) + seed
-    if isinstance(gas, FiniteRateGas):  # its composition is marched (``marched`` rows)
+    if isinstance(gas, MarchedGas):  # its composition is marched (``marched`` rows)
         return (0.0,) * 4 + seed
     return (0.0,) * 4 + seed
 
@@ -78,6 +78,8 @@ def gas_from_moles(kind, moles, temperature=None, pressure=None):
         return EquilibriumGas(tuple(moles[:4]), temperature, pressure)
     if isinstance(kind, tuple) and kind[0] == "finite_rate":  # its rows: :func:`with_rows`
         return FiniteRateGas((), 0.0, kind[1], kind[2])
+    if isinstance(kind, tuple) and kind[0] == "frozen_species":
+        return FrozenGas(kind[1], ())
     return kind
 
 
@@ -88,10 +90,13 @@ def _base_kind(kind):
 def march_layout(kind) -> dict:
     """:func:`~mhdscram.flow.quasi1d.build_march`'s ``extra_rows`` and ``scheme`` for a gas
     kind: a finite-rate gas marches its species and unmixed fuel with its stiff integrator
-    (CVODES or ROS2); others nothing more (RK4)."""
+    (CVODES or ROS2), a frozen species mixture its fixed composition (RK4); others
+    nothing more (RK4)."""
     base = _base_kind(kind)
     if isinstance(base, tuple) and base[0] == "finite_rate":
         return {"extra_rows": len(load_mechanism(base[1]).species) + 1, "scheme": base[2]}
+    if isinstance(base, tuple) and base[0] == "frozen_species":
+        return {"extra_rows": len(base[1]) + 1}
     return {}
 
 
@@ -100,7 +105,7 @@ def with_rows(gas, rows):
     gas unchanged."""
     if isinstance(gas, SeededGas):
         return SeededGas(with_rows(gas.gas, rows), gas.seed, gas.seed_moles)
-    return gas.with_moles(rows) if isinstance(gas, FiniteRateGas) else gas
+    return gas.with_moles(rows) if isinstance(gas, MarchedGas) else gas
 
 
 def _rows(states, column=None):
@@ -119,10 +124,11 @@ def gas_from_state(kind, moles, y):
 
 
 def reaction_sources(gas, velocity, temperature, pressure):
-    """(composition rates dn_k/dx, R'/R, hc') of a finite-rate gas' kinetics at a station
-    (:mod:`mhdscram.gas.finite_rate`); ((), 0, 0) for any other gas."""
+    """(composition rates dn_k/dx, R'/R, hc') of a marched-composition gas at a station
+    (:mod:`mhdscram.gas.finite_rate`: the kinetics, or zeros once frozen); ((), 0, 0) for
+    any other gas."""
     base = base_gas(gas)
-    if not isinstance(base, FiniteRateGas):
+    if not isinstance(base, MarchedGas):
         return (), 0.0, 0.0
     rates = base.reaction_rates(temperature, pressure, velocity)
     return (rates, *base.composition_rates(rates, temperature))
@@ -196,6 +202,13 @@ class DuctResult:
                                   self.row("pressure")), _rows(self.states))
         return FlowState(self.row("pressure"), self.row("temperature"), self.row("velocity"),
                          gas, self.row("area"))
+
+
+def leaving(chemistry, component: str, result: DuctResult) -> DuctResult:
+    """``result`` with the outflow the chemistry model hands on from ``component``
+    (``chemistry.leaving``: the composition frozen there for ``frozen_after``)."""
+    outflow = chemistry.leaving(component, result.outflow)
+    return result if outflow is result.outflow else replace(result, outflow=outflow)
 
 
 def momentum_force(mass_flow, inflow: FlowState, outflow: FlowState):

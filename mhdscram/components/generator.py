@@ -27,7 +27,7 @@ from ..config import EngineConfig
 from ..flow.state import FlowState
 from ..flow.walls import closed_duct_walls
 from .duct import (COMPOSITION_SIZE, DuctResult, Parameters, duct_result, gas_from_state,
-                   gas_kind, gas_moles, march_layout, reaction_sources)
+                   gas_kind, gas_moles, leaving, march_layout, reaction_sources)
 
 PARAMETERS = Parameters((("moles", COMPOSITION_SIZE), ("conductivity", 1),
                          ("magnetic_field", 1), ("load_factor", 1), ("tan_angle", 1)))
@@ -98,4 +98,5 @@ def generator(inflow: FlowState, *, mass_flow, magnetic_field, load_factor, cond
     states = q1d.march(march, q1d.initial_state(inflow, inflow.area),
                        config.geometry.generator_length if length is None else length,
                        config.generator_steps if steps is None else steps, p)
-    return duct_result(states, inflow, lambda x: inflow.gas, mass_flow)
+    return leaving(config.chemistry, "generator",
+                   duct_result(states, inflow, lambda x: inflow.gas, mass_flow))

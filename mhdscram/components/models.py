@@ -26,7 +26,9 @@ wiring, equilibrium chemistry) is a new class, not an edit of the marches:
     the air and the fuel the burn law has let in (:mod:`mhdscram.gas.shifting`);
     :class:`FiniteRateChemistry` (``finite_rate``): the kinetics of a mechanism reacts
     the air and the fuel the burn law has let in, marched through combustor, generator
-    and nozzle (:mod:`mhdscram.gas.finite_rate`).
+    and nozzle (:mod:`mhdscram.gas.finite_rate`); :class:`FrozenAfterChemistry`
+    (``frozen_after``): equilibrium up to a station, frozen after it. ``leaving(component,
+    state)`` is the state a component hands on (the frozen one at the freezing station).
 
 Each model is a frozen dataclass: hashable, since the configuration keys the built
 functions. Every method takes floats or CasADi expressions.
@@ -35,12 +37,13 @@ functions. Every method takes floats or CasADi expressions.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import ClassVar
 
 from .. import numerics as nx
 from ..gas import plasma, shifting
 from ..gas.equilibrium import SEEDS
+from ..gas.finite_rate import FrozenGas
 from ..gas.kinetics import DEFAULT_MECHANISM, load_mechanism
 from . import electrodes
 from .duct import SeededGas
@@ -169,6 +172,10 @@ class _BurnLaw:
         unburned = nx.exp(-rate * x)
         return 1.0 - unburned, rate * unburned
 
+    def leaving(self, component: str, state):
+        """The state handed on from ``component`` ("combustor", "generator"): unchanged."""
+        return state
+
 
 @dataclass(frozen=True)
 class FrozenChemistry(_BurnLaw):
@@ -215,12 +222,45 @@ class FiniteRateChemistry(_BurnLaw):
         return load_mechanism(self.mechanism).index("H2")
 
 
+FREEZING_STATIONS = {"combustor_exit": "combustor", "generator_exit": "generator"}
+"""``EngineConfig.freeze_at`` -> the component whose exit it is. The nozzle's throat is its
+entry (it only diverges from the generator exit), so it is ``"generator_exit"``."""
+
+
+@dataclass(frozen=True)
+class FrozenAfterChemistry(EquilibriumChemistry):
+    """Shifting equilibrium (:class:`EquilibriumChemistry`) up to the station ``freeze_at``
+    (a key of :data:`FREEZING_STATIONS`), frozen after it: the equilibrium species at that
+    station's (T, P) are carried unchanged (:class:`mhdscram.gas.finite_rate.FrozenGas`)."""
+
+    freeze_at: str = "combustor_exit"
+
+    def __post_init__(self):
+        if self.freeze_at not in FREEZING_STATIONS:
+            raise ValueError(f"freeze_at must be one of {', '.join(map(repr, FREEZING_STATIONS))},"
+                             f" not {self.freeze_at!r}")
+
+    def leaving(self, component: str, state):
+        """The state with its composition frozen, at the exit of the freezing component."""
+        if component != FREEZING_STATIONS[self.freeze_at]:
+            return state
+        return replace(state, gas=_frozen(state.gas))
+
+
+def _frozen(gas):
+    """The equilibrium gas' species at its own (T, P), frozen (its seed record kept)."""
+    if isinstance(gas, SeededGas):
+        return SeededGas(_frozen(gas.gas), gas.seed, gas.seed_moles)
+    moles = gas.moles()
+    return FrozenGas(tuple(moles), tuple(moles.values()))
+
+
 CHEMISTRY_MODELS = {"frozen": FrozenChemistry, "equilibrium": EquilibriumChemistry,
-                    "finite_rate": FiniteRateChemistry}
+                    "finite_rate": FiniteRateChemistry, "frozen_after": FrozenAfterChemistry}
 """The chemistry models by the ``EngineConfig.chemistry`` string."""
 
 
 __all__ = ["CHEMISTRY_MODELS", "CONDUCTIVITY_MODELS", "ConstantConductivity", "ContinuousFaraday",
-           "ELECTRODES", "EquilibriumChemistry", "FiniteRateChemistry", "FrozenChemistry",
-           "HallGenerator",
+           "ELECTRODES", "EquilibriumChemistry", "FREEZING_STATIONS", "FiniteRateChemistry",
+           "FrozenAfterChemistry", "FrozenChemistry", "HallGenerator",
            "SeededConductivity", "SegmentedFaraday"]

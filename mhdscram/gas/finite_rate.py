@@ -35,40 +35,29 @@ STAGNATION_STEPS = 4
 _H2 = SPECIES["H2"]
 
 
-@dataclass(frozen=True, eq=False)
-class FiniteRateGas(Gas):
-    """The reacting mixture ``moles`` (mechanism order) [mol/kg] and the unmixed fuel
-    ``inert`` [mol/kg of H2]; floats or CasADi expressions (rows for profiles)."""
+class MarchedGas(Gas):
+    """An ideal mixture whose composition the march carries as state rows (:attr:`marched`:
+    the species' n_k [mol/kg], then the unmixed fuel n_i [mol/kg of H2]); subclasses give
+    ``species`` (names), ``moles``, ``inert``, ``with_moles`` and ``reaction_rates``."""
 
+    species: tuple
     moles: tuple
-    inert: object = 0.0
-    mechanism: str = DEFAULT_MECHANISM
-    integrator: str = "cvodes"
-    """How a march integrates the composition rows: ``"cvodes"`` or ``"rosenbrock"``
-    (:func:`mhdscram.flow.quasi1d.build_march`)."""
+    inert: object
 
     @property
-    def _mechanism(self):
-        return load_mechanism(self.mechanism)
-
-    def key(self):
-        return ("finite_rate", self.mechanism, self.integrator)
-
-    def with_moles(self, rows) -> "FiniteRateGas":
-        """The gas of composition rows ``rows`` (as :attr:`marched`)."""
-        rows = tuple(rows)
-        return FiniteRateGas(rows[:-1], rows[-1], self.mechanism, self.integrator)
+    def _data(self) -> tuple:
+        return tuple(SPECIES[s] for s in self.species)
 
     @property
     def marched(self) -> tuple:
-        """The composition rows the march carries: the reacting mixture's n_k, then the
-        unmixed fuel n_i (so that moving fuel between them keeps H to round-off)."""
+        """The composition rows the march carries: the species' n_k, then the unmixed fuel
+        n_i (so that moving fuel between them keeps H to round-off)."""
         return (*self.moles, self.inert)
 
     def _sum(self, per_species, T):
         """sum_k n_k f_k(T) + n_i f_H2(T) of a per-species function of the NASA data."""
         total = self.inert * per_species(_H2, T)
-        for n, data in zip(self.moles, self._mechanism.data):
+        for n, data in zip(self.moles, self._data):
             total = total + n * per_species(data, T)
         return total
 
@@ -86,7 +75,8 @@ class FiniteRateGas(Gas):
         """Frozen cp [J/(kg K)]."""
         return GAS_CONSTANT * self._sum(lambda d, t: d.cp_over_R(t), T)
 
-    dh_dT = cp
+    def dh_dT(self, T):
+        return self.cp(T)
 
     def h(self, T):
         """h [J/kg], heats of formation included."""
@@ -109,8 +99,8 @@ class FiniteRateGas(Gas):
 
     def species_moles(self) -> dict:
         """Species -> moles per kg [mol/kg], the unmixed fuel added to H2."""
-        out = dict(zip(self._mechanism.species, self.moles))
-        out["H2"] = out["H2"] + self.inert
+        out = dict(zip(self.species, self.moles))
+        out["H2"] = out.get("H2", 0.0) + self.inert
         return out
 
     def elements(self) -> dict:
@@ -121,6 +111,41 @@ class FiniteRateGas(Gas):
                 out[element] = out.get(element, 0.0) + atoms * n
         return out
 
+    def composition_rates(self, rates, T):
+        """(R'/R [1/m], hc' [J/(kg m)]) of changes ``rates`` of the :attr:`marched` rows at T."""
+        data = (*self._data, _H2)
+        enthalpy = sum(r * d.h_over_RT(T) for r, d in zip(rates, data) if not _zero(r))
+        return sum(rates) / self.total_moles, GAS_CONSTANT * T * enthalpy
+
+
+@dataclass(frozen=True, eq=False)
+class FiniteRateGas(MarchedGas):
+    """The reacting mixture ``moles`` (mechanism order) [mol/kg] and the unmixed fuel
+    ``inert`` [mol/kg of H2]; floats or CasADi expressions (rows for profiles)."""
+
+    moles: tuple
+    inert: object = 0.0
+    mechanism: str = DEFAULT_MECHANISM
+    integrator: str = "cvodes"
+    """How a march integrates the composition rows: ``"cvodes"`` or ``"rosenbrock"``
+    (:func:`mhdscram.flow.quasi1d.build_march`)."""
+
+    @property
+    def _mechanism(self):
+        return load_mechanism(self.mechanism)
+
+    @property
+    def species(self) -> tuple:
+        return self._mechanism.species
+
+    def key(self):
+        return ("finite_rate", self.mechanism, self.integrator)
+
+    def with_moles(self, rows) -> "FiniteRateGas":
+        """The gas of composition rows ``rows`` (as :attr:`marched`)."""
+        rows = tuple(rows)
+        return FiniteRateGas(rows[:-1], rows[-1], self.mechanism, self.integrator)
+
     def reaction_rates(self, T, P, u):
         """d/dx of the :attr:`marched` rows [mol/(kg m)] by the kinetics at (T [K], P [Pa],
         u [m/s]): dn_k/dx = omega_k / (rho u), and 0 for the unmixed fuel."""
@@ -129,11 +154,27 @@ class FiniteRateGas(Gas):
         omega = self._mechanism.net_production_rates(T, concentrations)
         return tuple(1e3 * w / (density * u) for w in omega) + (0.0,)
 
-    def composition_rates(self, rates, T):
-        """(R'/R [1/m], hc' [J/(kg m)]) of changes ``rates`` of the :attr:`marched` rows at T."""
-        data = (*self._mechanism.data, _H2)
-        enthalpy = sum(r * d.h_over_RT(T) for r, d in zip(rates, data) if not _zero(r))
-        return sum(rates) / self.total_moles, GAS_CONSTANT * T * enthalpy
+
+@dataclass(frozen=True, eq=False)
+class FrozenGas(MarchedGas):
+    """A mixture of fixed composition ``moles`` [mol/kg] of the NASA species ``species``
+    (and ``inert`` H2 [mol/kg]): the gas after the freezing station of
+    ``chemistry="frozen_after"``, its composition carried as unchanging march rows."""
+
+    species: tuple
+    moles: tuple
+    inert: object = 0.0
+
+    def key(self):
+        return ("frozen_species", self.species)
+
+    def with_moles(self, rows) -> "FrozenGas":
+        rows = tuple(rows)
+        return FrozenGas(self.species, rows[:-1], rows[-1])
+
+    def reaction_rates(self, T, P, u):
+        """Nothing reacts: zero for every marched row."""
+        return (0.0,) * (len(self.species) + 1)
 
 
 def injected(moles, mechanism=DEFAULT_MECHANISM, integrator="cvodes") -> FiniteRateGas:
@@ -150,4 +191,4 @@ def _zero(value) -> bool:
     return isinstance(value, (int, float)) and value == 0.0
 
 
-__all__ = ["FiniteRateGas", "STAGNATION_STEPS", "injected"]
+__all__ = ["FiniteRateGas", "FrozenGas", "MarchedGas", "STAGNATION_STEPS", "injected"]
