@@ -1,6 +1,6 @@
 """Cost of finite-rate chemistry against shifting equilibrium, and CVODES against ROS2 steps.
 
-At the thesis' base case (M10 and M12 by default), for each chemistry:
+At the thesis' base case (M12 by default), for each chemistry:
 
 * ``build``: the first ``mhdscram.evaluate`` in this process (engine function built or
   loaded from the persistent cache);
@@ -11,7 +11,8 @@ At the thesis' base case (M10 and M12 by default), for each chemistry:
 * total Isp and delivered power, so that a step count's error can be read off.
 
 Chemistries: ``equilibrium``, ``finite_rate`` (CVODES between the 200 stations, the
-default), ``rosenbrock/200`` and ``rosenbrock/800`` (ROS2 steps). Prints; asserts nothing.
+default), ``rosenbrock/200`` and ``rosenbrock/800`` (ROS2 steps, not JIT-compiled).
+Prints; asserts nothing.
 Run: ``python benchmarks/bench_kinetics.py [--repeat N] [--mach M ...]``.
 """
 
@@ -37,11 +38,15 @@ PERFECT = {"enthalpy": "thermally_perfect"}
 OPTIONS = {
     "equilibrium": {**PERFECT, "chemistry": "equilibrium"},
     "finite_rate": {**PERFECT, "chemistry": "finite_rate"},
-    "rosenbrock/200": {**PERFECT, "chemistry": FiniteRateChemistry(integrator="rosenbrock")},
+    "rosenbrock/200": {**PERFECT, "chemistry": FiniteRateChemistry(integrator="rosenbrock"),
+                       "jit": False},
     "rosenbrock/800": {**PERFECT, "chemistry": FiniteRateChemistry(integrator="rosenbrock"),
-                       "combustor_steps": 800, "generator_steps": 800,
+                       "jit": False, "combustor_steps": 800, "generator_steps": 800,
                        "nozzle_closed_steps": 80, "nozzle_open_steps": 160},
 }
+"""EngineConfig options of each chemistry. ROS2 runs without JIT, as CVODES' right-hand side
+does (its compiled step, a Jacobian and two symbolic linear solves of 19 unknowns, took
+gcc more than 10 minutes on the shared machine)."""
 WITH_RESPECT_TO = ("magnetic_field", "load_factor", "conductivity")
 
 
@@ -60,7 +65,7 @@ def _gradient(config, mach):
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5)
-    parser.add_argument("--mach", type=float, nargs="+", default=[10.0, 12.0])
+    parser.add_argument("--mach", type=float, nargs="+", default=[12.0])
     args = parser.parse_args(argv)
     print(f"{'mach':>5} {'chemistry':<16} {'build':>8} {'evaluate':>10} {'ratio':>6} "
           f"{'gradient':>10} {'ratio':>6} {'total Isp':>10} {'power [MW]':>10}")

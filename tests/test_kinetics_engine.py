@@ -9,7 +9,7 @@ import pytest
 from mhdscram import engine
 from mhdscram.components.combustor import burn_rate
 from mhdscram.config import EngineConfig
-from mhdscram.gas.finite_rate import FiniteRateGas
+from mhdscram.gas.finite_rate import FiniteRateGas, FrozenGas
 from mhdscram.registry import BASE_CASE
 
 CONFIG = EngineConfig(chemistry="finite_rate", enthalpy="thermally_perfect")
@@ -95,3 +95,78 @@ def test_engine_function_derivatives_equal_central_differences():
 def test_finite_rate_needs_the_thermally_perfect_enthalpy():
     with pytest.raises(ValueError, match="chemistry='finite_rate' needs"):
         EngineConfig(chemistry="finite_rate")
+
+
+FROZEN_AFTER = {at: EngineConfig(chemistry="frozen_after", freeze_at=at,
+                                 enthalpy="thermally_perfect", jit=False)
+                for at in ("combustor_exit", "generator_exit")}
+EQUILIBRIUM = EngineConfig(chemistry="equilibrium", enthalpy="thermally_perfect", jit=False)
+
+
+@pytest.fixture(scope="module")
+def frozen_paths():
+    return {at: engine.flowpath(12.0, dict(BASE_CASE), config)
+            for at, config in FROZEN_AFTER.items()}
+
+
+def test_frozen_after_carries_the_stations_equilibrium_unchanged(frozen_paths):
+    """Frozen at the combustor exit, the generator and the nozzle carry exactly the
+    equilibrium species of the combustor's exit state (the rows do not move: zero rates);
+    elements are those of the injection."""
+    path = frozen_paths["combustor_exit"]
+    equilibrium = EQUILIBRIUM.chemistry  # the same combustor march
+    frozen = path.combustor.outflow.gas
+    assert isinstance(frozen, FrozenGas) and equilibrium.equilibrium
+    for duct in (path.generator, path.nozzle.closed, path.nozzle.open):
+        state = duct.profile_states()
+        for n, rows in zip(frozen.marched, state.gas.marched):
+            np.testing.assert_array_equal(rows, n)
+    burned = path.combustor.profile_states().gas.elements()
+    for e, value in path.nozzle.outflow.gas.elements().items():
+        assert value == pytest.approx(float(np.atleast_1d(burned[e])[-1]), rel=1e-12)
+
+
+@pytest.fixture(scope="module")
+def equilibrium_path():
+    return engine.flowpath(12.0, dict(BASE_CASE), EQUILIBRIUM)
+
+
+def test_frozen_after_the_generator_is_equilibrium_up_to_it(frozen_paths, equilibrium_path):
+    """Frozen at the generator exit (the nozzle's throat), combustor and generator are the
+    equilibrium model's: the same delivered power to round-off; only the nozzle differs
+    (its Isp below equilibrium's: no recombination heat)."""
+    path = frozen_paths["generator_exit"]
+    reference = equilibrium_path
+    assert path.fuel_temperature == pytest.approx(reference.fuel_temperature, rel=1e-9)
+    assert path.generator.integral("em_heat") == pytest.approx(
+        reference.generator.integral("em_heat"), rel=1e-9)
+    isp = engine.outputs(path, FROZEN_AFTER["generator_exit"])["total_isp"]
+    assert isp < engine.outputs(reference, EQUILIBRIUM)["total_isp"]
+
+
+def test_freeze_at_is_checked():
+    with pytest.raises(ValueError, match="freeze_at must be one of"):
+        EngineConfig(chemistry="frozen_after", freeze_at="nozzle_exit",
+                     enthalpy="thermally_perfect")
+    with pytest.raises(ValueError, match="freeze_at is the freezing station"):
+        EngineConfig(chemistry="equilibrium", freeze_at="combustor_exit",
+                     enthalpy="thermally_perfect")
+
+
+def test_the_m12_bracket(path, frozen_paths, equilibrium_path):
+    """M12 base case: finite-rate total Isp lies between frozen-after (at the generator
+    entry) and equilibrium (880.0 < 898.8 < 1036.5 s); its delivered power does not
+    (3.589 MW below 3.718 and 3.782): unignited, the combustor heats its walls less, the
+    thermal balance injects the fuel colder and denser, and the mixed duct, the generator's
+    channel, is 6 % smaller (0.1261 against 0.1344 m^2; the power goes with the channel
+    area times u^2, model-notes)."""
+    def figures(p, config):
+        out = engine.outputs(p, config)
+        return float(out["total_isp"]), float(out["electric_power"])
+
+    frozen_isp, frozen_power = figures(frozen_paths["combustor_exit"],
+                                       FROZEN_AFTER["combustor_exit"])
+    finite_isp, finite_power = figures(path, CONFIG)
+    equilibrium_isp, equilibrium_power = figures(equilibrium_path, EQUILIBRIUM)
+    assert frozen_isp < finite_isp < equilibrium_isp
+    assert finite_power < frozen_power < equilibrium_power

@@ -38,7 +38,8 @@ DEFAULT_CONSTRAINTS = {"min_mach_combustor": EngineConfig.combustor_min_mach,
 
 PHYSICS = ("enthalpy", "chemistry", "conductivity_model", "seed", "electrodes",
            "hall_parameter_per_tesla", "magnet_volume_factor", "magnet_specific_stored_energy",
-           "combustor_steps", "generator_steps", "nozzle_closed_steps", "nozzle_open_steps")
+           "combustor_steps", "generator_steps", "nozzle_closed_steps", "nozzle_open_steps",
+           "freeze_at")
 """Keys of a problem's ``physics`` section: the EngineConfig options a problem may set
 (the models, their constants and the marches' RK4 step counts)."""
 
