@@ -14,7 +14,8 @@ energy the field takes out of the gas: the electrical power that reaches the loa
 is -mdot integral dq_EM. dw_EM is the work of the Lorentz force per unit mass flow; it exceeds
 |dq_EM| by the Joule heat, which stays in the gas (docs/model-notes.md,
 Performance). Walls at 800 K with Cf = 0.001 (eqs. 4.4.6, 4.4.10), a straight upper
-wall at the generator angle theta_M, frozen composition.
+wall at the generator angle theta_M, the composition of the chemistry model (frozen in
+the thesis; the kinetics' sources for a finite-rate gas).
 """
 
 from __future__ import annotations

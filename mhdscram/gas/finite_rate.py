@@ -18,6 +18,9 @@ with n in mol/kg]:
 (omega_k in kmol/(m^3 s) times 1e3 mol/kmol; u dt = dx). The march carries n_k as state
 rows, and the unmixed fuel as one more; the flow equations see the composition change
 through R'/R = sum dn_k / n and hc' = sum h_k dn_k (:class:`mhdscram.flow.quasi1d.Sources`).
+
+:class:`FrozenGas` is the same ideal mixture with rows that do not move: the equilibrium
+species frozen at a station (``chemistry="frozen_after"``).
 """
 
 from __future__ import annotations
