@@ -170,3 +170,16 @@ def test_the_m12_bracket(path, frozen_paths, equilibrium_path):
     equilibrium_isp, equilibrium_power = figures(equilibrium_path, EQUILIBRIUM)
     assert frozen_isp < finite_isp < equilibrium_isp
     assert finite_power < frozen_power < equilibrium_power
+
+
+def test_finite_rate_with_the_seeded_plasma():
+    """The seeded plasma takes its TP equilibrium from the finite-rate gas' elements (1 % K,
+    M12): the balance converges and the generator delivers power (0.28 MW, against
+    1.07 MW frozen after the combustor: the first 0.17 m of the channel carry unignited,
+    cold gas whose seed hardly ionises)."""
+    design = {**BASE_CASE, "seed_mass_fraction": 0.01}
+    config = EngineConfig(chemistry="finite_rate", enthalpy="thermally_perfect",
+                          conductivity_model="seeded", jit=False)
+    out = engine.outputs(engine.flowpath(12.0, design, config), config)
+    assert abs(float(out["balance_residual"])) < 1e-6
+    assert 0.1e6 < float(out["electric_power"]) < 1.0e6
