@@ -7,8 +7,8 @@ from dataclasses import dataclass, field, fields, replace
 from typing import Literal
 
 from .components.models import (CHEMISTRY_MODELS, CONDUCTIVITY_MODELS, ELECTRODES,
-                                ConstantConductivity, FrozenChemistry, SeededConductivity,
-                                SegmentedFaraday)
+                                ConstantConductivity, FrozenAfterChemistry, FrozenChemistry,
+                                SeededConductivity, SegmentedFaraday)
 from .components.electrode_losses import LOSS_MODELS, loss_model
 from .components.electrodes import SECTIONED_WIRINGS
 from .flow.quasi1d import CHOKED_MARGIN, SonicFloor
@@ -64,7 +64,16 @@ class EngineConfig:
     chemistry : ``"frozen"`` (default: complete H2 + O2/2 -> H2O at the burn rate,
         frozen composition afterwards) or ``"equilibrium"`` (shifting equilibrium through
         combustor, generator and nozzle, formation enthalpies in the energy equation, so
-        it needs ``enthalpy="thermally_perfect"``; :mod:`mhdscram.gas.shifting`).
+        it needs ``enthalpy="thermally_perfect"``; :mod:`mhdscram.gas.shifting`), or
+        ``"finite_rate"`` (the kinetics of Burke et al. 2012 reacts what the burn law has
+        mixed, marched by CVODES; also ``enthalpy="thermally_perfect"``;
+        :mod:`mhdscram.gas.finite_rate`), or ``"frozen_after"`` (shifting equilibrium up
+        to ``freeze_at``, frozen after it).
+    freeze_at : str or None
+        The freezing station of ``chemistry="frozen_after"``: ``"combustor_exit"``
+        (default) or ``"generator_exit"`` (also the nozzle's throat: the nozzle only
+        diverges). Sets ``chemistry`` to ``FrozenAfterChemistry(freeze_at)``; only with
+        that chemistry.
     seed : ``"K"`` (default) or ``"Cs"``: the seed element of ``conductivity_model="seeded"``
         (sigma and beta from the local plasma; the design input ``seed_mass_fraction``).
     hall_parameter_per_tesla : float or None
@@ -139,6 +148,7 @@ class EngineConfig:
     chemistry: FrozenChemistry = field(default_factory=FrozenChemistry)
     seed: Literal["K", "Cs"] = "K"
     hall_parameter_per_tesla: float | None = None
+    freeze_at: str | None = None
     magnet_volume_factor: float = 1.0
     magnet_specific_stored_energy: float | None = None
     electrode_losses: Literal["none", "sheath", "boundary_layer"] = "none"
@@ -189,13 +199,22 @@ class EngineConfig:
                              ("chemistry", CHEMISTRY_MODELS)):
             if isinstance(getattr(self, name), str):
                 object.__setattr__(self, name, _model(name, getattr(self, name), models))
+        if self.freeze_at is not None:
+            if not isinstance(self.chemistry, FrozenAfterChemistry):
+                raise OptionError("freeze_at", "freeze_at is the freezing station of "
+                                  f"chemistry='frozen_after' only, not of "
+                                  f"{self._chemistry_name()!r}")
+            object.__setattr__(self, "chemistry", FrozenAfterChemistry(self.freeze_at))
         if self.enthalpy not in ("thesis", "thermally_perfect"):
             raise OptionError(
                 "enthalpy", f"enthalpy must be 'thesis' or 'thermally_perfect', not {self.enthalpy!r}")
         if self.formulation not in ("exact", "smooth"):
-            raise OptionError("formulation", f"formulation must be 'exact' or 'smooth', not {self.formulation!r}")
-        if self.chemistry.equilibrium and self.enthalpy != "thermally_perfect":
-            raise OptionError("enthalpy", "chemistry='equilibrium' needs enthalpy='thermally_perfect': its "
+            raise OptionError("formulation", f"formulation must be 'exact' or 'smooth', "
+                              f"not {self.formulation!r}")
+        if (self.chemistry.equilibrium or self.chemistry.finite_rate) \
+                and self.enthalpy != "thermally_perfect":
+            raise OptionError("enthalpy", f"chemistry={self._chemistry_name()!r} needs "
+                              "enthalpy='thermally_perfect': its "
                              "energy equation carries the heats of formation (h = integral of "
                              "Cp dT plus h_f), which the thesis' h = Cp T cannot represent")
         for f in fields(self):
@@ -220,39 +239,43 @@ class EngineConfig:
 
     def _check_electrode_losses(self):
         if self.electrode_losses not in LOSS_MODELS:
-            raise ValueError(f"electrode_losses must be one of {', '.join(map(repr, LOSS_MODELS))}"
+            raise OptionError("electrode_losses", f"electrode_losses must be one of {', '.join(map(repr, LOSS_MODELS))}"
                              f", not {self.electrode_losses!r}")
         drop = self.electrode_sheath_drop
         if self.electrode_losses != "none" and drop is None:
-            raise ValueError(f"electrode_losses={self.electrode_losses!r} needs "
+            raise OptionError("electrode_sheath_drop", f"electrode_losses={self.electrode_losses!r} needs "
                              "electrode_sheath_drop [V] (no default: typically 50-200 V)")
         if drop is not None and not 0.0 <= drop < math.inf:
-            raise ValueError(f"electrode_sheath_drop must be a finite number >= 0 [V], got "
+            raise OptionError("electrode_sheath_drop", f"electrode_sheath_drop must be a finite number >= 0 [V], got "
                              f"{drop!r}")
         if self.generator_stanton_number is not None and \
                 not 0.0 < self.generator_stanton_number < 1.0:
-            raise ValueError("generator_stanton_number must be in (0, 1), got "
+            raise OptionError("generator_stanton_number", "generator_stanton_number must be in (0, 1), got "
                              f"{self.generator_stanton_number!r}")
         for name in ("generator_friction_coefficient", "generator_wall_temperature"):
             if not 0.0 <= getattr(self, name) < math.inf:
-                raise ValueError(f"{name} must be a finite number >= 0, got "
+                raise OptionError(name, f"{name} must be a finite number >= 0, got "
                                  f"{getattr(self, name)!r}")
         sections = self.electrode_sections
         if sections is not None and not (isinstance(sections, int) and sections >= 1):
-            raise ValueError(f"electrode_sections must be an integer >= 1 or None, got "
+            raise OptionError("electrode_sections", f"electrode_sections must be an integer >= 1 or None, got "
                              f"{sections!r}")
         if sections is not None and self.electrodes.wiring not in SECTIONED_WIRINGS:
-            raise ValueError(f"electrode_sections loads {' or '.join(SECTIONED_WIRINGS)} "
+            raise OptionError("electrode_sections", f"electrode_sections loads {' or '.join(SECTIONED_WIRINGS)} "
                              f"electrodes, not {self.electrodes.wiring!r} (segmented electrodes "
                              "are loaded segment by segment)")
+        if sections is not None and (self.chemistry.finite_rate
+                                     or isinstance(self.chemistry, FrozenAfterChemistry)):
+            raise OptionError("electrode_sections", "electrode_sections needs a chemistry "
+                              "without marched species rows (not finite_rate or frozen_after)")
         if self.electrode_pitch is not None and not 0.0 < self.electrode_pitch < math.inf:
-            raise ValueError(f"electrode_pitch must be positive [m], got {self.electrode_pitch!r}")
+            raise OptionError("electrode_pitch", f"electrode_pitch must be positive [m], got {self.electrode_pitch!r}")
         thickness = self.electrode_boundary_layer_thickness
         if thickness is not None and not 0.0 < thickness < math.inf:
-            raise ValueError("electrode_boundary_layer_thickness must be positive [m], got "
+            raise OptionError("electrode_boundary_layer_thickness", "electrode_boundary_layer_thickness must be positive [m], got "
                              f"{thickness!r}")
         if not (isinstance(self.electrode_layer_nodes, int) and self.electrode_layer_nodes >= 4):
-            raise ValueError(f"electrode_layer_nodes must be an integer >= 4, got "
+            raise OptionError("electrode_layer_nodes", f"electrode_layer_nodes must be an integer >= 4, got "
                              f"{self.electrode_layer_nodes!r}")
 
     @property
@@ -269,6 +292,10 @@ class EngineConfig:
                           thickness=self.electrode_boundary_layer_thickness,
                           nodes=self.electrode_layer_nodes,
                           softness=self.electrode_drop_softness if self.smooth else None)
+
+    def _chemistry_name(self) -> str:
+        return next(name for name, model in CHEMISTRY_MODELS.items()
+                    if isinstance(self.chemistry, model))
 
     @property
     def sonic_guard(self) -> SonicFloor | None:

@@ -14,7 +14,8 @@ energy the field takes out of the gas: the electrical power that reaches the loa
 is -mdot integral dq_EM. dw_EM is the work of the Lorentz force per unit mass flow; it exceeds
 |dq_EM| by the Joule heat, which stays in the gas (docs/model-notes.md,
 Performance). Walls at 800 K with Cf = 0.001 (eqs. 4.4.6, 4.4.10), a straight upper
-wall at the generator angle theta_M, frozen composition.
+wall at the generator angle theta_M, the composition of the chemistry model (frozen in
+the thesis; the kinetics' sources for a finite-rate gas).
 """
 
 from __future__ import annotations
@@ -30,8 +31,8 @@ from ..flow.state import FlowState
 from ..flow.walls import closed_duct_walls
 from .electrodes import ElectrodeDrops, layer_conductivity, sectioned_state
 from .sections import SectionSolver
-from .duct import (COMPOSITION_SIZE, DuctResult, Parameters, duct_result, gas_from_moles,
-                   gas_kind, gas_moles)
+from .duct import (COMPOSITION_SIZE, DuctResult, Parameters, duct_result, gas_from_state,
+                   gas_kind, gas_moles, leaving, march_layout, reaction_sources)
 
 PARAMETERS = Parameters((("moles", COMPOSITION_SIZE), ("conductivity", 1),
                          ("magnetic_field", 1), ("load_factor", 1), ("tan_angle", 1)))
@@ -115,7 +116,7 @@ def _build(config: EngineConfig, effects: GeneratorEffects, kind):
     def rhs(y, p):
         u, T, P, A = y[0], y[1], y[2], y[3]
         q = layout.unpack(p)
-        gas = gas_from_moles(kind, q["moles"], T, P)
+        gas = gas_from_state(kind, q["moles"], y)
         density = gas.density(P, T)
         _, _, s = station_state(config, gas, velocity=u, temperature=T, pressure=P, area=A,
                                 run_length=q.get("upstream_length", 0.0) + y[4],
@@ -132,11 +133,14 @@ def _build(config: EngineConfig, effects: GeneratorEffects, kind):
             heat=effects.wall_heat, friction=effects.friction,
             stanton_number=config.generator_stanton_number)
         area_rate = width * q["tan_angle"] if effects.area_change else 0.0
-        sources = q1d.Sources(heat=dq_em + q_wall, force=dw_em - drag, area_log=area_rate / A)
+        composition, r_log, h_comp = reaction_sources(gas, u, T, P)
+        sources = q1d.Sources(heat=dq_em + q_wall, force=dw_em - drag, area_log=area_rate / A,
+                              gas_constant_log=r_log, enthalpy_composition=h_comp)
         return q1d.Rates(sources, gas, area_rate=area_rate, wall_heat=q_wall, em_heat=dq_em,
-                         em_work=dw_em)
+                         em_work=dw_em, composition=composition)
 
-    return q1d.build_march("generator", rhs, layout.size, floor, config.jit)
+    return q1d.build_march("generator", rhs, layout.size, floor, config.jit,
+                           **march_layout(kind))
 
 
 def generator(inflow: FlowState, *, mass_flow, magnetic_field, load_factor, conductivity,
@@ -165,7 +169,8 @@ def generator(inflow: FlowState, *, mass_flow, magnetic_field, load_factor, cond
     y0 = q1d.initial_state(inflow, inflow.area)
     if config.electrode_sections is None:
         states = q1d.march(march, y0, length, steps, parameters(config).pack(**values))
-        return duct_result(states, inflow, lambda x: inflow.gas, mass_flow)
+        return leaving(config.chemistry, "generator",
+                       duct_result(states, inflow, lambda x: inflow.gas, mass_flow))
     solver = nx.cached_solver("generator_sections", (config, effects, kind, steps),
                               lambda: _section_solver(config, kind, march, steps))
     base = _base_layout(config).pack(**values)
@@ -217,7 +222,7 @@ def _hall_station(config, kind, layout) -> ca.Function:
     y, p = ca.SX.sym("y", q1d.N_STATE), ca.SX.sym("p", layout.size)
     q = layout.unpack(p)
     u, T, P, A = y[0], y[1], y[2], y[3]
-    gas = gas_from_moles(kind, q["moles"], T, P)
+    gas = gas_from_state(kind, q["moles"], y)
     sigma, beta, _, drops = _station_parts(config, gas, u, T, P,
                                            q.get("upstream_length", 0.0) + y[4],
                                            q["conductivity"], q["magnetic_field"])

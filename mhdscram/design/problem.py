@@ -44,7 +44,7 @@ PHYSICS = ("enthalpy", "chemistry", "conductivity_model", "seed", "electrodes",
            "electrode_losses", "electrode_sheath_drop", "electrode_boundary_layer_thickness",
            "electrode_layer_nodes", "electrode_pitch", "electrode_sections",
            "generator_wall_temperature",
-           "generator_friction_coefficient", "generator_stanton_number")
+           "generator_friction_coefficient", "generator_stanton_number", "freeze_at")
 """Keys of a problem's ``physics`` section: the EngineConfig options a problem may set
 (the models, their constants and the marches' RK4 step counts)."""
 
