@@ -200,7 +200,8 @@ def _kind(item) -> str:
 class Nlp:
     """A built NLP: IPOPT, the evaluator of every point's objective and constraint rows
     (``probe(x, p) -> [goal per point] + [rows of point 0] + [rows of point 1] ...``),
-    the epigraph's start, the constraints' kinds, scales and row counts per point."""
+    the epigraph's start (each epigraph variable's value at a design), the constraints'
+    kinds, scales and row counts per point, the epigraph rows of each epigraph variable."""
 
     solver: ca.Function
     probe: ca.Function
@@ -210,6 +211,7 @@ class Nlp:
     sizes: list
     goal_scale: float
     fixed_names: tuple
+    epigraph_sizes: list
 
 
 MAX_CACHED = 16
@@ -278,11 +280,12 @@ def _build(problem: MultiPointProblem, objective, items, config: EngineConfig) -
     ns, npv = len(problem.shared_variables), len(problem.point_variables)
     x = ca.MX.sym("x", ns + n * npv)
     p = ca.MX.sym("p", len(fixed_names) + n + ns + n * npv)
-    goals, rows = [], []
+    goals, goal_rows, rows = [], [], []
     for i, mach in enumerate(problem.machs):
         design = _point_design(x, p, problem, i, fixed_names)
         outputs = point_engine(mach, config).call({k: design[k] for k in DESIGN})
         goals.append(_checked(objective, outputs, design, f"objective.{problem.sense}"))
+        goal_rows.append(_objective_rows(objective, problem.sense, outputs, goals[-1]))
         rows.append([_rows(b, _checked(b, outputs, design, f"constraints.{_name(b)}"), config)
                      for b in items])
     probe = ca.Function("design_probe", [x, p], goals + [r for point in rows for r in point])
@@ -296,20 +299,59 @@ def _build(problem: MultiPointProblem, objective, items, config: EngineConfig) -
         [as_array(first[n + i * len(items) + k]) for i in range(n)]))
         for k, (b, kind) in enumerate(zip(items, kinds))]
     sign = -1.0 if problem.sense == "maximize" else 1.0
-    t = ca.MX.sym("t")
-    if problem.aggregate == "worst":
-        epigraph = [sign * goal / goal_scale for goal in goals]
-    else:
-        epigraph = [sign * sum(p[len(fixed_names) + i] * goals[i] for i in range(n)) / goal_scale]
-    g = ca.vertcat(*[t - e for e in epigraph],
+    weights = [p[len(fixed_names) + i] for i in range(n)]
+    groups, coefficients = _epigraph_groups([sign * r / goal_scale for r in goal_rows],
+                                            weights, problem.aggregate)
+    t = ca.MX.sym("t", len(groups))
+    g = ca.vertcat(*[t[j] - group for j, group in enumerate(groups)],
                    *[r / scales[k] for point in rows for k, r in enumerate(point)])
+    f = sum(c * t[j] for j, c in enumerate(coefficients))
     solver = cache.persistent_function(  # compiled once per machine, not per process
         "nlp", (_structure_key(problem, objective, items, config), goal_scale, scales),
-        lambda: ipopt("design", {"x": ca.vertcat(x, t), "p": p, "f": t, "g": g},
+        lambda: ipopt("design", {"x": ca.vertcat(x, t), "p": p, "f": f, "g": g},
                       problem.max_iter, problem.tolerance))
-    start = ca.Function("epigraph_start", [x, p], [ca.mmax(ca.vertcat(*epigraph))])
+    start = ca.Function("epigraph_start", [x, p], [ca.vertcat(*[ca.mmax(e) for e in groups])])
     return Nlp(solver, probe, start, kinds, scales,
-               [[r.numel() for r in point] for point in rows], goal_scale, fixed_names)
+               [[r.numel() for r in point] for point in rows], goal_scale, fixed_names,
+               [e.numel() for e in groups])
+
+
+def _objective_rows(objective, sense: str, outputs: dict, goal):
+    """The values the epigraph bounds the objective by: for the peak of a path output
+    minimised (``max_temperature`` ...) or its lowest value maximised (``min_mach_*``),
+    every marched station's value (its rows), else the objective itself.
+
+    The peak over the stations, ``mmax``, has a kink wherever the hottest station changes
+    from one to the next, and a minimised peak sits on such a kink: IPOPT's L-BFGS steps
+    cross it back and forth and never meet the tolerance (M10, peak temperature under a
+    power floor: the best point in 7 iterations, then 200 without converging). Bounding
+    each station instead, ``t >= T_i``, is the same optimum, every row smooth. The other
+    sense (a peak maximised) is no such min-max: its optimum is a smooth maximum of one
+    station, and the scalar serves.
+
+    Over two ducts (``max_temperature``: the combustor's and the generator's rows) the
+    generator's first station is the combustor's exit, the same state: that row is left
+    out, since two identical rows both active stall IPOPT (the same M10 case: 200
+    iterations at 2949.0 K with the duplicate, solved in 18 at 2948.8 K without it)."""
+    if not (isinstance(objective, str) and objective in PATH_CONSTRAINTS):
+        return goal
+    if (sense == "minimize") != objective.startswith("max_"):
+        return goal
+    first, *downstream = [ca.vec(outputs[r]) for r in PATH_CONSTRAINTS[objective]]
+    return ca.vertcat(first, *[rows[1:] for rows in downstream])
+
+
+def _epigraph_groups(values, weights, aggregate: str):
+    """(groups, coefficients) of the epigraph: IPOPT minimises sum_j c_j t_j subject to
+    ``t_j >= every row of group j``. ``values``: each point's objective rows (to
+    minimise, scaled). "worst": one t over every point's rows; "mean" of scalar
+    objectives: one t over their weighted mean; "mean" of path objectives: one t per
+    point, weighted (the mean of the points' peaks)."""
+    if aggregate == "worst":
+        return [ca.vertcat(*values)], [1.0]
+    if all(v.numel() == 1 for v in values):
+        return [sum(w * v for w, v in zip(weights, values))], [1.0]
+    return list(values), list(weights)
 
 
 def _rows(item, value, config: EngineConfig):
@@ -611,7 +653,7 @@ def _bounds(nlp, problem, items, scales=None):
     """(lbx, ubx, lbg, ubg) of a built NLP for the problem's bounds, scaled as IPOPT sees
     them (the variables by ``scales``, default their references)."""
     n = len(problem.machs)
-    lbg = [0.0] * (n if problem.aggregate == "worst" else 1)
+    lbg = [0.0] * sum(nlp.epigraph_sizes)
     ubg = [np.inf] * len(lbg)
     for i in range(n):
         for b, size, s in zip(items, nlp.sizes[i], nlp.scales):
@@ -627,11 +669,12 @@ def _bounds(nlp, problem, items, scales=None):
 def _run(nlp, x0, p0, bounds):
     """IPOPT from x0: (the optimum clipped into its bounds, IPOPT's stats)."""
     lower, upper, lbg, ubg = bounds
+    m = len(nlp.epigraph_sizes)
     with quiet():
-        t0 = float(nlp.epigraph_start(x0, p0))
-        solution = nlp.solver(x0=list(x0) + [t0], p=p0, lbx=list(lower) + [-np.inf],
-                              ubx=list(upper) + [np.inf], lbg=lbg, ubg=ubg)
-    x_opt = np.clip(np.array(solution["x"]).ravel()[:-1], lower, upper)  # IPOPT's 1e-8 slack
+        t0 = list(as_array(nlp.epigraph_start(x0, p0)))
+        solution = nlp.solver(x0=list(x0) + t0, p=p0, lbx=list(lower) + [-np.inf] * m,
+                              ubx=list(upper) + [np.inf] * m, lbg=lbg, ubg=ubg)
+    x_opt = np.clip(np.array(solution["x"]).ravel()[:-m], lower, upper)  # IPOPT's 1e-8 slack
     return x_opt, nlp.solver.stats()
 
 
