@@ -33,6 +33,7 @@ from .components.mixer import MixerResult, mix
 from .components.nozzle import NozzleResult, nozzle
 from .components.models import SeededConductivity
 from .config import EngineConfig
+from .errors import InputError
 from .gas.species import ATOMIC_WEIGHTS
 from .performance import ideal_isp, ideal_isp_fit, specific_impulses
 from .flow.state import STATION_FIELDS, FlowState
@@ -360,34 +361,96 @@ def _general(config: EngineConfig, rounds: int = BALANCE_ROUNDS) -> ca.Function:
         "engine", spec, lambda: _build_general(config, rounds)))
 
 
-def _bound(mach: float, config: EngineConfig) -> ca.Function:
+def design_defaults(config: EngineConfig) -> dict:
+    """The value each design input takes in an engine-function call that leaves it out:
+    the thesis' base case (:data:`~mhdscram.registry.BASE_CASE`), the lengths those of
+    ``config.geometry``, as :func:`~mhdscram.analysis.evaluate` takes them."""
+    return {**BASE_CASE, "combustor_length": config.geometry.combustor_length,
+            "generator_length": config.geometry.generator_length}
+
+
+class EngineFunction(ca.Function):
+    """The engine as a ``casadi.Function`` (usable wherever one is) whose calls are checked.
+
+    Every design input has a default (:func:`design_defaults`), never 0; the general
+    function's ``mach`` has none (NaN). Called with numbers, a flight Mach number outside
+    :data:`~mhdscram.analysis.MACH_RANGE`, or the general function without ``mach``,
+    raises :class:`~mhdscram.errors.InputError` naming ``mach``. In a symbolic graph the
+    general function's outputs are NaN wherever ``mach`` lies outside that range (the
+    model's atmosphere, inlet and combustor are not valid there), never a number.
+    """
+
+    def __call__(self, *args, **kwargs):
+        if "mach" in self.name_in():
+            _check_mach(kwargs["mach"] if not args and "mach" in kwargs
+                        else args[0] if args else None)
+        return super().__call__(*args, **kwargs)
+
+
+def _check_mach(mach) -> None:
+    """InputError unless ``mach`` is given and, where it is a number, within MACH_RANGE."""
+    from .analysis import range_issue  # analysis builds on this module
+    if mach is None:
+        raise InputError("mach", "the general engine function needs the flight Mach number "
+                                 "(or bind it: engine_function(mach, config))")
+    if isinstance(mach, (ca.MX, ca.SX)):
+        return
+    values = mach.full().ravel() if isinstance(mach, ca.DM) else (
+        mach.ravel() if isinstance(mach, np.ndarray) else [mach])
+    for value in values:
+        reason = range_issue("mach", value)
+        if reason is not None:
+            raise InputError("mach", reason)
+
+
+def _bound(mach: float, config: EngineConfig) -> EngineFunction:
     general = _general(config)
     symbols = [ca.MX.sym(name) for name in DESIGN]
     label = f"{mach:g}".replace(".", "p").replace("-", "m").replace("+", "")
-    return ca.Function(f"engine_M{label}", symbols, general(mach, *symbols), list(DESIGN),
-                       general.name_out())
+    defaults = design_defaults(config)
+    return EngineFunction(ca.Function(
+        f"engine_M{label}", symbols, general(mach, *symbols), list(DESIGN),
+        general.name_out(), {"default_in": [defaults[k] for k in DESIGN]}))
 
 
-def engine_function(mach=None, config: EngineConfig = EngineConfig()) -> ca.Function:
-    """The whole engine as one ``casadi.Function``.
+def _checked_general(config: EngineConfig) -> EngineFunction:
+    """The general function with its defaults, NaN outside the Mach range (symbolic use)."""
+    from .analysis import MACH_RANGE
+    general = _general(config)
+    inputs = general.mx_in()
+    inside = nx.logical_and(inputs[0] >= MACH_RANGE[0], inputs[0] <= MACH_RANGE[1])
+    defaults = design_defaults(config)
+    return EngineFunction(ca.Function(
+        "engine", inputs, [nx.where(inside, out, math.nan) for out in general.call(inputs)],
+        general.name_in(), general.name_out(),
+        {"default_in": [math.nan] + [defaults[k] for k in DESIGN]}))
+
+
+def engine_function(mach=None, config: EngineConfig = EngineConfig()) -> EngineFunction:
+    """The whole engine as one ``casadi.Function`` (an :class:`EngineFunction`).
 
     ``engine_function(config=config)`` (``mach`` left out) is the general
     function: inputs ``mach`` (flight Mach number M0) then the design, by
     name: ``magnetic_field`` [T], ``load_factor`` [-], ``conductivity``
     [S/m], ``generator_angle_deg``, ``combustor_angle_deg``, ``combustor_length``,
-    ``generator_length`` [m] (:data:`mhdscram.registry.DESIGN`). It is built
-    once per configuration and kept in the persistent cache
-    (:mod:`mhdscram.cache`), so a new Mach number costs an evaluation.
-    ``engine_function(mach, config)`` is the same function with ``mach``
+    ``generator_length`` [m], ``seed_mass_fraction`` [-]
+    (:data:`mhdscram.registry.DESIGN`). It is built once per configuration and kept
+    in the persistent cache (:mod:`mhdscram.cache`), so a new Mach number costs an
+    evaluation. ``engine_function(mach, config)`` is the same function with ``mach``
     bound (design inputs only), a cheap wrapper; the last
-    :data:`~mhdscram.numerics.SOLVER_CACHE_SIZE` are kept.
+    :data:`~mhdscram.numerics.SOLVER_CACHE_SIZE` are kept. A ``mach`` outside
+    :data:`~mhdscram.analysis.MACH_RANGE` raises :class:`~mhdscram.errors.InputError`.
+
+    A design input left out of a call takes its :func:`design_defaults` value (the
+    thesis' base case); the general function needs ``mach`` (:class:`EngineFunction`).
 
     Outputs: every scalar of :func:`outputs` by name (stations as
     ``station.field``, forces as ``force_component``) and the profiles as rows
     ``profile.x``, ``profile.mach``, ...
     """
     if mach is None:
-        return _general(config)
+        return nx.cached_solver("engine_checked", config, lambda: _checked_general(config))
+    _check_mach(mach)
     return nx.cached_solver("engine_bound", (float(mach), config),
                             lambda: _bound(float(mach), config))
 
@@ -407,6 +470,6 @@ def packed_engine_function(config: EngineConfig = EngineConfig(),
     return nx.cached_solver("engine_packed", (config, rounds), build)
 
 
-__all__ = ["BASE_CASE", "DESIGN", "FORCES", "INPUTS", "Flowpath", "PROFILE_FIELDS", "STATIONS",
-           "engine_function", "flowpath", "hot_section", "inlet_for", "outputs",
-           "packed_engine_function"]
+__all__ = ["BASE_CASE", "DESIGN", "FORCES", "INPUTS", "EngineFunction", "Flowpath",
+           "PROFILE_FIELDS", "STATIONS", "design_defaults", "engine_function", "flowpath",
+           "hot_section", "inlet_for", "outputs", "packed_engine_function"]
