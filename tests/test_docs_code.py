@@ -1,0 +1,146 @@
+"""The engine-function API is safe (issue 23 item 7), and the Python blocks of README.md and
+docs/api.md run as written and print what the model gives.
+
+The README's example once left out ``combustor_length``, ``generator_length`` and
+``seed_mass_fraction``; they took 0, and it printed a total Isp of -24.7 s and a slope of 0
+instead of 1126.9 s and 140.24 s/T. The checks here compare the printed slope with a
+central difference of ``evaluate`` (the exact model, no choke rule), the printed numbers
+with ``evaluate``'s own, and the Mach-range and missing-input rules with their errors.
+"""
+
+import contextlib
+import io
+import math
+import pathlib
+import re
+
+import casadi as ca
+import numpy as np
+import pytest
+
+import mhdscram as ms
+from mhdscram.engine import DESIGN, design_defaults, engine_function
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+DOCUMENTS = ("README.md", "docs/api.md")
+README_DESIGN = dict(magnetic_field=1.0, load_factor=2.0, generator_angle_deg=3.0)
+
+
+def blocks(document: str) -> list:
+    return re.findall(r"```python\n(.*?)```", (ROOT / document).read_text(), flags=re.S)
+
+
+@pytest.fixture(scope="module")
+def printed():
+    """Every document's Python blocks run in a fresh namespace from a clone's root:
+    document -> the lines they printed."""
+    out = {}
+    with pytest.MonkeyPatch.context() as patch:
+        patch.chdir(ROOT)  # the examples use paths relative to a clone
+        for document in DOCUMENTS:
+            code = blocks(document)
+            assert code, f"{document} has no python block"
+            buffer = io.StringIO()
+            with contextlib.redirect_stdout(buffer):
+                for block in code:
+                    exec(compile(block, document, "exec"), {"__name__": "docs"})
+            out[document] = buffer.getvalue().splitlines()
+    return out
+
+
+def _numbers(line: str) -> list:
+    return [float(v) for v in re.findall(r"-?\d+\.\d+(?:e[-+]?\d+)?", line)]
+
+
+def _exact_slope(h=1e-4) -> float:
+    """d(total Isp)/dB [s/T] at the README's design, M12, by central differences of the
+    exact model. h = 1e-4 T: truncation ~h^2 f''' and rounding ~1e-12 s / h both below
+    1e-6 s/T, far inside the 0.01 printed."""
+    def isp(b):
+        return ms.evaluate(12, **{**README_DESIGN, "magnetic_field": b},
+                           choke_rule=False).total_isp
+    return (isp(1.0 + h) - isp(1.0 - h)) / (2.0 * h)
+
+
+def test_readme_prints_the_slope_of_the_model(printed):
+    """The README's derivative line (its first line of one number): the exact slope
+    140.24 s/T, to its printed digits."""
+    line = next(line for line in printed["README.md"] if re.fullmatch(r"-?\d+\.\d+", line))
+    assert _numbers(line)[0] == pytest.approx(_exact_slope(), abs=0.01)
+    assert _numbers(line)[0] == pytest.approx(140.24, abs=0.01)
+
+
+def test_readme_prints_evaluate_numbers(printed):
+    """Its first line: isp, total_isp, total_isp_delivered, electric_power of evaluate."""
+    r = ms.evaluate(12, **README_DESIGN)
+    expected = [r.isp, r.total_isp, r.total_isp_delivered, r.electric_power]
+    assert _numbers(printed["README.md"][0]) == pytest.approx(expected, rel=1e-12)
+
+
+def test_api_md_prints_base_case_and_the_range_error(printed):
+    """docs/api.md's block: the bound and general functions agree with evaluate, a
+    missing input takes the base case, and Mach 30 is refused with the range."""
+    lines = printed["docs/api.md"]
+    total = ms.evaluate(12).total_isp
+    assert _numbers(lines[0]) == pytest.approx([total, total], rel=1e-12)
+    assert lines[1] == "mach: 30 is outside the range [7, 20]"
+    assert _numbers(lines[2])[0] == pytest.approx(_exact_slope(), abs=0.01)
+
+
+def test_a_left_out_input_takes_the_base_case_never_zero():
+    bound = engine_function(12.0)
+    partial = float(bound(magnetic_field=1.0, load_factor=2.0,
+                          generator_angle_deg=3.0)["total_isp"])
+    assert partial == pytest.approx(ms.evaluate(12, **README_DESIGN).total_isp, rel=1e-12)
+    assert partial == pytest.approx(1126.87, abs=0.01)  # -24.7 s when the lengths took 0
+    defaults = design_defaults(ms.EngineConfig())
+    assert [bound.default_in(i) for i in range(len(DESIGN))] == [defaults[k] for k in DESIGN]
+    assert defaults["combustor_length"] == 0.5 and defaults["seed_mass_fraction"] == 0.0
+
+
+def test_the_lengths_default_to_the_configs_geometry():
+    geometry = ms.Geometry(combustor_length=0.7, generator_length=0.9)
+    f = engine_function(12.0, ms.EngineConfig(geometry=geometry))
+    assert f.default_in(DESIGN.index("combustor_length")) == 0.7
+    assert f.default_in(DESIGN.index("generator_length")) == 0.9
+
+
+def test_the_general_function_with_mach_only_is_the_base_case():
+    value = float(engine_function()(mach=10.0)["total_isp"])
+    assert math.isfinite(value)
+    assert value == pytest.approx(ms.evaluate(10).total_isp, rel=1e-12)
+
+
+def test_the_general_function_needs_mach():
+    with pytest.raises(ms.InputError, match="mach: the general engine function needs"):
+        engine_function()(magnetic_field=1.0)
+
+
+@pytest.mark.parametrize("mach", [30.0, 6.99, 20.01, np.array([10.0, 30.0]), ca.DM(25.0),
+                                  float("nan")])
+def test_a_mach_number_outside_the_range_is_an_input_error(mach):
+    general = engine_function()
+    with pytest.raises(ms.InputError, match="^mach: "):
+        general(mach=mach)
+    with pytest.raises(ms.InputError, match="^mach: "):
+        general(mach, *[1.0] * len(DESIGN))
+
+
+@pytest.mark.parametrize("mach", [30.0, 6.5, "12"])
+def test_a_bound_function_outside_the_range_is_an_input_error(mach):
+    with pytest.raises(ms.InputError, match="^mach: "):
+        engine_function(mach)
+
+
+def test_a_symbolic_mach_outside_the_range_gives_nan_never_a_number():
+    """In a graph the check cannot raise: outputs are NaN past the range (-6400 s with a
+    balance residual of 0 at M30 before), numbers inside it, with their derivative."""
+    m = ca.MX.sym("m")
+    out = engine_function()(mach=m)
+    f = ca.Function("f", [m], [out["total_isp"], out["balance_residual"],
+                               ca.jacobian(out["total_isp"], m)])
+    for outside in (30.0, 6.0):
+        assert all(math.isnan(float(v)) for v in f(outside)[:2])
+    isp, _, slope = f(12.0)
+    assert float(isp) == pytest.approx(ms.evaluate(12).total_isp, rel=1e-12)
+    assert math.isfinite(float(slope))
