@@ -306,10 +306,11 @@ def _build(problem: MultiPointProblem, objective, items, config: EngineConfig) -
     g = ca.vertcat(*[t[j] - group for j, group in enumerate(groups)],
                    *[r / scales[k] for point in rows for k, r in enumerate(point)])
     f = sum(c * t[j] for j, c in enumerate(coefficients))
+    stations = any(r.numel() > 1 for r in goal_rows)
     solver = cache.persistent_function(  # compiled once per machine, not per process
         "nlp", (_structure_key(problem, objective, items, config), goal_scale, scales),
         lambda: ipopt("design", {"x": ca.vertcat(x, t), "p": p, "f": f, "g": g},
-                      problem.max_iter, problem.tolerance))
+                      problem.max_iter, problem.tolerance, "sr1" if stations else "bfgs"))
     start = ca.Function("epigraph_start", [x, p], [ca.vertcat(*[ca.mmax(e) for e in groups])])
     return Nlp(solver, probe, start, kinds, scales,
                [[r.numel() for r in point] for point in rows], goal_scale, fixed_names,
@@ -367,8 +368,19 @@ def _rows(item, value, config: EngineConfig):
     return ca.vertcat(ca.mmin(value), ca.mmax(value))
 
 
-def ipopt(name: str, nlp: dict, max_iter: int, tolerance: float) -> ca.Function:
-    """IPOPT as every mhdscram NLP uses it: L-BFGS Hessian, silent, the problem's limits.
+def ipopt(name: str, nlp: dict, max_iter: int, tolerance: float,
+          update: str = "bfgs") -> ca.Function:
+    """IPOPT as every mhdscram NLP uses it: a limited-memory Hessian, silent, the problem's
+    limits.
+
+    ``update`` is the quasi-Newton update of that Hessian: ``"bfgs"`` (IPOPT's default,
+    positive definite), or ``"sr1"`` for an objective bounded at every station
+    (:func:`_objective_rows`). There the Lagrangian's Hessian is the multiplier-weighted
+    sum of the stations' own, of either sign, and nearly zero along the directions in
+    which the peak moves only through the thermal balance; BFGS skips every update with
+    no positive curvature and crawls: the peak generator temperature at M14 and the
+    lowest generator Mach number at M12 under a power floor ran to 200 iterations with
+    BFGS and solve in 13 and 39 with SR1 (docs/model-notes.md, "Path objectives").
 
     Only the derivatives IPOPT uses are built: the constraint Jacobian (forward mode, a
     few variables) and the objective's gradient. CasADi would also build, by default, the
@@ -377,7 +389,8 @@ def ipopt(name: str, nlp: dict, max_iter: int, tolerance: float) -> ca.Function:
     compile cost 10 of the 26 s of a first ``mhdscram optimise`` (docs/performance.md).
     """
     return ca.nlpsol(name, "ipopt", nlp, {
-        "ipopt.hessian_approximation": "limited-memory", "ipopt.print_level": 0,
+        "ipopt.hessian_approximation": "limited-memory",
+        "ipopt.limited_memory_update_type": update, "ipopt.print_level": 0,
         "ipopt.max_iter": max_iter, "ipopt.tol": tolerance, "ipopt.sb": "yes",
         "print_time": False, "calc_lam_p": False, "no_nlp_grad": True})
 
