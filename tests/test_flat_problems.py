@@ -26,7 +26,7 @@ import pytest
 
 import mhdscram as ms
 from mhdscram.design.core import Constraint
-from mhdscram.design.problem import Bound, DesignVariable, Problem
+from mhdscram.design.problem import Bound, DesignVariable, MultiPointProblem, Problem
 from mhdscram.registry import BASE_CASE
 
 BOX = {"magnetic_field": (0.0, 2.5), "load_factor": (1.0, 3.0),
@@ -224,3 +224,31 @@ def test_a_peak_objective_is_bounded_at_every_station_once():
 
 def _fields(problem):
     return {k: getattr(problem, k) for k in problem.__dataclass_fields__}
+
+
+M14_PEAK = Case("m14-peak-temperature", 14, ALL, "max_temperature", "minimize", POWER_FLOOR)
+
+
+@pytest.mark.parametrize("aggregate", ["mean", "worst"])
+def test_a_multi_point_peak_objective_solves_at_each_points_optimum(aggregate):
+    """M10 and M14, every variable per point (so the points are independent): the mean of
+    the peaks is least where each point's is (one epigraph variable per point); the
+    worst is M14's least peak (one epigraph variable over both points' stations)."""
+    from mhdscram.design import core
+    problem = MultiPointProblem(
+        name=f"peaks-{aggregate}", machs=(10, 14), shared_variables=(),
+        point_variables=CASES[0].problem().design_variables, objective="max_temperature",
+        sense="minimize", constraints=[Bound("electric_power", 1.0e6)], aggregate=aggregate)
+    r = ms.optimise(problem)
+    assert r.success and r.status == "Solve_Succeeded", (r.status, r.iterations)
+    assert r.iterations < problem.max_iter
+    assert len(core.built_nlp(problem)[0].epigraph_sizes) == (2 if aggregate == "mean" else 1)
+    searched = [search(CASES[0]), search(M14_PEAK)]
+    for case, point, (best, at) in zip((CASES[0], M14_PEAK), r.points, searched):
+        assert _feasible(point.engine, case.constraints, FEASIBILITY)
+        allowed = _gap(case, point.design) + _gap(case, at) + SLACK * abs(best)
+        if aggregate == "mean" or case is M14_PEAK:
+            assert -point.objective_exact >= best - allowed, (case.name, point.design)
+    assert r.objective_exact == pytest.approx(
+        np.mean([p.objective_exact for p in r.points]) if aggregate == "mean"
+        else max(p.objective_exact for p in r.points), rel=1e-12)

@@ -23,14 +23,17 @@ A problem (:class:`~mhdscram.design.problem.Problem`, one flight Mach number, or
   ``t >= -sign * f``): ``aggregate="mean"`` uses the weighted mean of the points'
   objectives (one point: the objective itself), ``"worst"`` the worst point's (one
   epigraph row per point). The engine then appears only in ``g``, so an IPOPT iteration
-  costs one engine evaluation and one forward Jacobian per point.
+  costs one engine evaluation and one forward Jacobian per point. A minimised peak of a
+  path output (a maximised lowest value) is bounded at every station instead, one
+  epigraph variable per point for ``"mean"`` (:func:`_objective_rows`).
 
 The engine is the smooth formulation (``EngineConfig(formulation="smooth")``): every
 output is twice differentiable, and so is every row IPOPT sees but where a path
 constraint's extreme moves from one station to the next (a kink of the size of the
 difference between neighbouring stations); gradients and Jacobians are CasADi's AD
-through the marches and the rootfinders; the Hessian is L-BFGS (an exact Hessian
-through the rootfinders costs more than it saves: docs/model-notes.md). After IPOPT,
+through the marches and the rootfinders; the Hessian is L-BFGS, SR1-updated for a
+station-wise objective (:func:`ipopt`; an exact Hessian through the rootfinders costs more
+than it saves: docs/model-notes.md). After IPOPT,
 :func:`solve` clips the optimum into its bounds (IPOPT's bound slack leaves a variable up
 to ~1e-8 outside), re-evaluates every point with the exact model in the caller's
 configuration, and reports the active and violated constraints and bounds, and timings.
@@ -332,8 +335,8 @@ def _objective_rows(objective, sense: str, outputs: dict, goal):
 
     Over two ducts (``max_temperature``: the combustor's and the generator's rows) the
     generator's first station is the combustor's exit, the same state: that row is left
-    out, since two identical rows both active stall IPOPT (the same M10 case: 200
-    iterations at 2949.0 K with the duplicate, solved in 18 at 2948.8 K without it)."""
+    out, since two identical rows both active stall IPOPT (the same M10 case with the
+    BFGS update: 200 iterations at 2949.0 K with the duplicate, 18 at 2948.8 K without)."""
     if not (isinstance(objective, str) and objective in PATH_CONSTRAINTS):
         return goal
     if (sense == "minimize") != objective.startswith("max_"):
