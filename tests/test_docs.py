@@ -1,4 +1,5 @@
-"""The README's Python examples run as written."""
+"""The tutorial's Python examples run as written (README.md's and docs/api.md's, with
+what they print: tests/test_docs_code.py)."""
 
 import pathlib
 import re
@@ -9,7 +10,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
 
 
-@pytest.mark.parametrize("document", ["README.md", "docs/tutorial.md"])
+@pytest.mark.parametrize("document", ["docs/tutorial.md"])  # README.md: test_docs_code.py
 def test_python_blocks_run(document, monkeypatch):
     monkeypatch.chdir(ROOT)  # the examples use paths relative to a clone
     blocks = re.findall(r"```python\n(.*?)```", (ROOT / document).read_text(), flags=re.S)

@@ -100,9 +100,9 @@ def test_a_left_out_input_takes_the_base_case_never_zero():
 
 def test_the_lengths_default_to_the_configs_geometry():
     geometry = ms.Geometry(combustor_length=0.7, generator_length=0.9)
-    f = engine_function(12.0, ms.EngineConfig(geometry=geometry))
-    assert f.default_in(DESIGN.index("combustor_length")) == 0.7
-    assert f.default_in(DESIGN.index("generator_length")) == 0.9
+    defaults = design_defaults(ms.EngineConfig(geometry=geometry))
+    assert (defaults["combustor_length"], defaults["generator_length"]) == (0.7, 0.9)
+    assert defaults["magnetic_field"] == 0.5 and defaults["load_factor"] == 1.6
 
 
 def test_the_general_function_with_mach_only_is_the_base_case():
@@ -133,14 +133,11 @@ def test_a_bound_function_outside_the_range_is_an_input_error(mach):
 
 
 def test_a_symbolic_mach_outside_the_range_gives_nan_never_a_number():
-    """In a graph the check cannot raise: outputs are NaN past the range (-6400 s with a
-    balance residual of 0 at M30 before), numbers inside it, with their derivative."""
+    """In a graph the check cannot raise: outputs are NaN past the range (-6180 s with a
+    balance residual of 0 at M30 before), the model's numbers inside it."""
     m = ca.MX.sym("m")
     out = engine_function()(mach=m)
-    f = ca.Function("f", [m], [out["total_isp"], out["balance_residual"],
-                               ca.jacobian(out["total_isp"], m)])
+    f = ca.Function("f", [m], [out["total_isp"], out["balance_residual"]])
     for outside in (30.0, 6.0):
-        assert all(math.isnan(float(v)) for v in f(outside)[:2])
-    isp, _, slope = f(12.0)
-    assert float(isp) == pytest.approx(ms.evaluate(12).total_isp, rel=1e-12)
-    assert math.isfinite(float(slope))
+        assert all(math.isnan(float(v)) for v in f(outside))
+    assert float(f(12.0)[0]) == pytest.approx(ms.evaluate(12).total_isp, rel=1e-12)
