@@ -84,6 +84,9 @@ CASES = [
     Case("m14-generator-peak-temperature", 14, ALL, "max_temperature_generator", "minimize",
          POWER_FLOOR),
     Case("m12-generator-lowest-mach", 12, ALL, "min_mach_generator", "maximize", POWER_FLOOR),
+    # its optimum lies on the power floor, along which the compass search's axis steps
+    # cannot move (each leaves the feasible set): the search stops at 44.4 kA/m^2, the
+    # solve finds 11.7, so here the check is only that it does at least as well
     Case("m11-peak-current-density", 11, ("magnetic_field", "load_factor"),
          "max_electrode_current_density", "minimize", {"electric_power": (5.0e6, None)}),
     # no field: the load factor changes nothing (an objective independent of a variable)
