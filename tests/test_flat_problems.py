@@ -86,7 +86,7 @@ CASES = [
     Case("m12-generator-lowest-mach", 12, ALL, "min_mach_generator", "maximize", POWER_FLOOR),
     # its optimum lies on the power floor, along which the compass search's axis steps
     # cannot move (each leaves the feasible set): the search stops at 44.4 kA/m^2, the
-    # solve finds 11.7, so here the check is only that it does at least as well
+    # solve finds 11.7; test_the_current_density_optimum_is_the_floors_end checks it
     Case("m11-peak-current-density", 11, ("magnetic_field", "load_factor"),
          "max_electrode_current_density", "minimize", {"electric_power": (5.0e6, None)}),
     # no field: the load factor changes nothing (an objective independent of a variable)
@@ -255,3 +255,45 @@ def test_a_multi_point_peak_objective_solves_at_each_points_optimum(aggregate):
     assert r.objective_exact == pytest.approx(
         np.mean([p.objective_exact for p in r.points]) if aggregate == "mean"
         else max(p.objective_exact for p in r.points), rel=1e-12)
+
+
+def _power(load_factor, field):
+    return ms.evaluate(11, magnetic_field=field, load_factor=load_factor,
+                       choke_rule=False).electric_power
+
+
+def _bisect(short, low, high, steps=30):
+    """The point of [low, high] where ``short(x)`` turns from True to False (to 2^-30)."""
+    for _ in range(steps):
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if short(middle) else (low, middle)
+    return high
+
+
+def test_the_current_density_optimum_is_the_floors_end():
+    """M11, peak current density under a 5 MW floor over B and eta: on the floor (where
+    any optimum lies: power and current density both rise with B) the peak falls as eta
+    falls toward 1 and B rises (checked at five load factors), so the least is where B
+    reaches its 2.5 T cap, at the load factor where 2.5 T just delivers the floor. The
+    solve must end there, within the tolerances above. The smooth model meets the floor
+    where the exact one delivers 2.3e-5 more (their difference at a fixed design, up to
+    4.5e-4: docs/model-notes.md), and the peak moves 56 times faster than eta there
+    (1/(eta (eta - 1))), so the end is taken at the power the exact model delivers at
+    the solve's optimum, itself within 5e-4 of the floor."""
+    case = next(c for c in CASES if c.name == "m11-peak-current-density")
+    floor = case.constraints["electric_power"][0]
+    peaks = []
+    for eta in (1.3, 1.1, 1.05, 1.03, 1.02):
+        field = _bisect(lambda b: _power(eta, b) < floor, 0.0, 2.5)
+        peaks.append(_evaluate(case, {"magnetic_field": field, "load_factor": eta})
+                     .max_electrode_current_density)
+    assert np.all(np.diff(peaks) < 0), peaks
+    r = solve(case)
+    delivered = r.engine.electric_power
+    assert floor <= delivered <= floor * (1.0 + 5e-4)
+    end = {"magnetic_field": 2.5,
+           "load_factor": _bisect(lambda eta: _power(eta, 2.5) < delivered, 1.0, 1.02)}
+    best = -_evaluate(case, end).max_electrode_current_density
+    _check(case, r, best, end)
+    assert r.design["magnetic_field"] == pytest.approx(2.5, abs=1e-4)
+    assert r.design["load_factor"] == pytest.approx(end["load_factor"], abs=1e-4)
