@@ -364,41 +364,53 @@ def _general(config: EngineConfig, rounds: int = BALANCE_ROUNDS) -> ca.Function:
 def design_defaults(config: EngineConfig) -> dict:
     """The value each design input takes in an engine-function call that leaves it out:
     the thesis' base case (:data:`~mhdscram.registry.BASE_CASE`), the lengths those of
-    ``config.geometry``, as :func:`~mhdscram.analysis.evaluate` takes them."""
+    ``config.geometry``, as :func:`~mhdscram.analysis.evaluate` takes them. With
+    ``conductivity_model`` ``'seeded'`` the seed fraction has none (NaN): the plasma's
+    electrons come from the seed, and ``evaluate`` refuses a design without one."""
+    seeded = isinstance(config.conductivity_model, SeededConductivity)
     return {**BASE_CASE, "combustor_length": config.geometry.combustor_length,
-            "generator_length": config.geometry.generator_length}
+            "generator_length": config.geometry.generator_length,
+            **({"seed_mass_fraction": math.nan} if seeded else {})}
+
+
+REQUIRED = {
+    "mach": "the general engine function needs the flight Mach number (or bind it: "
+            "engine_function(mach, config))",
+    "seed_mass_fraction": "needs a value with conductivity_model 'seeded' (no default: "
+                          "the plasma's electrons come from the seed)"}
+"""Why an input with no default (NaN, :func:`design_defaults`) must be given."""
 
 
 class EngineFunction(ca.Function):
     """The engine as a ``casadi.Function`` (usable wherever one is) whose calls are checked.
 
-    Every design input has a default (:func:`design_defaults`), never 0; the general
-    function's ``mach`` has none (NaN). Called with numbers, a flight Mach number outside
-    :data:`~mhdscram.analysis.MACH_RANGE`, or the general function without ``mach``,
-    raises :class:`~mhdscram.errors.InputError` naming ``mach``. In a symbolic graph the
-    general function's outputs are NaN wherever ``mach`` lies outside that range (the
-    model's atmosphere, inlet and combustor are not valid there), never a number.
+    Every design input has a default (:func:`design_defaults`), never 0; the inputs with
+    none (NaN: the general function's ``mach``, a seeded plasma's ``seed_mass_fraction``)
+    must be given. Called with numbers, a flight Mach number outside
+    :data:`~mhdscram.analysis.MACH_RANGE`, or an input with no default left out, raises
+    :class:`~mhdscram.errors.InputError` naming it. In a symbolic graph the general
+    function's outputs are NaN wherever ``mach`` lies outside that range (the model's
+    atmosphere, inlet and combustor are not valid there), never a number. ``.call`` is
+    CasADi's, unchecked (a left-out input with no default gives NaN outputs).
     """
 
     def __call__(self, *args, **kwargs):
-        if "mach" in self.name_in():
-            _check_mach(kwargs["mach"] if not args and "mach" in kwargs
-                        else args[0] if args else None)
+        given = dict(zip(self.name_in(), args)) if args else kwargs
+        for i, name in enumerate(self.name_in()):
+            if given.get(name) is None and math.isnan(self.default_in(i)):
+                raise InputError(name, REQUIRED.get(name, "has no default"))
+        if "mach" in given:
+            _check_mach(given["mach"])
         return super().__call__(*args, **kwargs)
 
 
 def _check_mach(mach) -> None:
-    """InputError unless ``mach`` is given and, where it is a number, within MACH_RANGE."""
+    """InputError unless ``mach``, where it is a number, lies within MACH_RANGE."""
     from .analysis import range_issue  # analysis builds on this module
-    if mach is None:
-        raise InputError("mach", "the general engine function needs the flight Mach number "
-                                 "(or bind it: engine_function(mach, config))")
     if isinstance(mach, (ca.MX, ca.SX)):
         return
-    values = mach.full().ravel() if isinstance(mach, ca.DM) else (
-        mach.ravel() if isinstance(mach, np.ndarray) else [mach])
-    for value in values:
-        reason = range_issue("mach", value)
+    for value in np.ravel(mach.full() if isinstance(mach, ca.DM) else mach):
+        reason = range_issue("mach", value.item() if isinstance(value, np.generic) else value)
         if reason is not None:
             raise InputError("mach", reason)
 

@@ -19,6 +19,8 @@ import numpy as np
 import pytest
 
 import mhdscram as ms
+from mhdscram import engine
+from mhdscram.components.models import SeededConductivity
 from mhdscram.engine import DESIGN, design_defaults, engine_function
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -141,3 +143,35 @@ def test_a_symbolic_mach_outside_the_range_gives_nan_never_a_number():
     for outside in (30.0, 6.0):
         assert all(math.isnan(float(v)) for v in f(outside))
     assert float(f(12.0)[0]) == pytest.approx(ms.evaluate(12).total_isp, rel=1e-12)
+
+
+def _toy_general(config):
+    """A cheap stand-in for the engine's general function: its inputs, two outputs."""
+    inputs = [ca.MX.sym(k) for k in ("mach", *DESIGN)]
+    return ca.Function("toy", inputs, [sum(inputs), inputs[-1]], ["mach", *DESIGN],
+                       ["sum", "seed"])
+
+
+@pytest.mark.parametrize("config", [
+    ms.EngineConfig(geometry=ms.Geometry(combustor_length=0.7, generator_length=0.9)),
+    ms.EngineConfig(conductivity_model=SeededConductivity())], ids=["geometry", "seeded"])
+def test_both_functions_take_the_configs_defaults(config, monkeypatch):
+    """The bound and general functions' defaults are design_defaults(config) (the engine
+    replaced by a stand-in with its inputs: no build); a seeded plasma's seed fraction has
+    none (evaluate refuses a seeded design without seed), so leaving it out is an
+    InputError, never 0."""
+    monkeypatch.setattr(engine, "_general", _toy_general)
+    defaults = design_defaults(config)
+    seeded = isinstance(config.conductivity_model, SeededConductivity)
+    assert math.isnan(defaults["seed_mass_fraction"]) == seeded
+    for f, names in ((engine._bound(12.0, config), DESIGN),
+                     (engine._checked_general(config), ("mach", *DESIGN))):
+        expected = {"mach": math.nan, **defaults}
+        assert np.array_equal([f.default_in(i) for i in range(f.n_in())],
+                              [expected[k] for k in names], equal_nan=True)
+        given = {"mach": 12.0} if "mach" in names else {}
+        if seeded:
+            with pytest.raises(ms.InputError, match="^seed_mass_fraction: needs a value"):
+                f(**given, magnetic_field=1.0)
+            given["seed_mass_fraction"] = 0.01
+        assert float(f(**given)["seed"]) == given.get("seed_mass_fraction", 0.0)
