@@ -297,3 +297,27 @@ def test_the_current_density_optimum_is_the_floors_end():
     _check(case, r, best, end)
     assert r.design["magnetic_field"] == pytest.approx(2.5, abs=1e-4)
     assert r.design["load_factor"] == pytest.approx(end["load_factor"], abs=1e-4)
+
+
+def constant(outputs, design):
+    """An objective independent of every variable: 1."""
+    return 1.0
+
+
+def test_a_constant_objective_solves_at_a_feasible_design():
+    """A Python objective that returns a number, not an expression (every design optimal):
+    the solve ends solved, feasible in the exact model."""
+    case = CASES[0]
+    r = ms.optimise(case.problem(), objective=constant)
+    assert r.success and r.status == "Solve_Succeeded", (r.status, r.iterations)
+    assert r.iterations < case.problem().max_iter and r.objective == 1.0
+    assert _feasible(r.engine, case.constraints, FEASIBILITY)
+
+
+def stations(outputs, design):
+    return outputs["generator.temperature"]
+
+
+def test_an_objective_of_several_numbers_is_a_problem_error():
+    with pytest.raises(ms.ProblemError, match="objective.minimize.*stations returned"):
+        ms.optimise(CASES[0].problem(), objective=stations)

@@ -287,7 +287,7 @@ def _build(problem: MultiPointProblem, objective, items, config: EngineConfig) -
     for i, mach in enumerate(problem.machs):
         design = _point_design(x, p, problem, i, fixed_names)
         outputs = point_engine(mach, config).call({k: design[k] for k in DESIGN})
-        goals.append(_checked(objective, outputs, design, f"objective.{problem.sense}"))
+        goals.append(_goal(objective, outputs, design, f"objective.{problem.sense}"))
         goal_rows.append(_objective_rows(objective, problem.sense, outputs, goals[-1]))
         rows.append([_rows(b, _checked(b, outputs, design, f"constraints.{_name(b)}"), config)
                      for b in items])
@@ -318,6 +318,16 @@ def _build(problem: MultiPointProblem, objective, items, config: EngineConfig) -
     return Nlp(solver, probe, start, kinds, scales,
                [[r.numel() for r in point] for point in rows], goal_scale, fixed_names,
                [e.numel() for e in groups])
+
+
+def _goal(objective, outputs, design, key):
+    """The objective at one point as an MX scalar (a callable may return a constant); a
+    callable that returns more than one number is a ProblemError naming ``key``."""
+    goal = ca.MX(_checked(objective, outputs, design, key))
+    if goal.numel() != 1:
+        raise ProblemError([(None, key, f"{objective_name(objective)} returned "
+                                        f"{goal.numel()} values, not one number")])
+    return goal
 
 
 def _objective_rows(objective, sense: str, outputs: dict, goal):
