@@ -214,15 +214,16 @@ def test_an_equality_as_lower_equals_upper_solves_at_the_optimum():
 
 def test_a_peak_objective_is_bounded_at_every_station_once():
     """The NLP of a minimised peak: one epigraph row per distinct station (combustor and
-    generator, their shared junction once); a maximised peak keeps the one scalar row."""
+    generator, their shared junction once), IPOPT's SR1 update; a maximised peak keeps
+    the one scalar row and BFGS."""
     from mhdscram.design import core
     case = CASES[0]
     nlp, *_ = core.built_nlp(case.problem())
     out = ms.engine_function(case.mach).call({})
     stations = out["combustor.temperature"].numel() + out["generator.temperature"].numel()
-    assert nlp.epigraph_sizes == [stations - 1]
+    assert nlp.epigraph_sizes == [stations - 1] and nlp.hessian_update == "sr1"
     maximised = core.built_nlp(Problem(**{**_fields(case.problem()), "sense": "maximize"}))[0]
-    assert maximised.epigraph_sizes == [1]
+    assert maximised.epigraph_sizes == [1] and maximised.hessian_update == "bfgs"
 
 
 def _fields(problem):

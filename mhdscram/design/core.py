@@ -204,7 +204,8 @@ class Nlp:
     """A built NLP: IPOPT, the evaluator of every point's objective and constraint rows
     (``probe(x, p) -> [goal per point] + [rows of point 0] + [rows of point 1] ...``),
     the epigraph's start (each epigraph variable's value at a design), the constraints'
-    kinds, scales and row counts per point, the epigraph rows of each epigraph variable."""
+    kinds, scales and row counts per point, the epigraph rows of each epigraph variable
+    and the quasi-Newton update of IPOPT's Hessian (:func:`ipopt`)."""
 
     solver: ca.Function
     probe: ca.Function
@@ -215,6 +216,7 @@ class Nlp:
     goal_scale: float
     fixed_names: tuple
     epigraph_sizes: list
+    hessian_update: str
 
 
 MAX_CACHED = 16
@@ -309,15 +311,15 @@ def _build(problem: MultiPointProblem, objective, items, config: EngineConfig) -
     g = ca.vertcat(*[t[j] - group for j, group in enumerate(groups)],
                    *[r / scales[k] for point in rows for k, r in enumerate(point)])
     f = sum(c * t[j] for j, c in enumerate(coefficients))
-    stations = any(r.numel() > 1 for r in goal_rows)
+    update = "sr1" if _station_wise(objective, problem.sense) else "bfgs"
     solver = cache.persistent_function(  # compiled once per machine, not per process
         "nlp", (_structure_key(problem, objective, items, config), goal_scale, scales),
         lambda: ipopt("design", {"x": ca.vertcat(x, t), "p": p, "f": f, "g": g},
-                      problem.max_iter, problem.tolerance, "sr1" if stations else "bfgs"))
+                      problem.max_iter, problem.tolerance, update))
     start = ca.Function("epigraph_start", [x, p], [ca.vertcat(*[ca.mmax(e) for e in groups])])
     return Nlp(solver, probe, start, kinds, scales,
                [[r.numel() for r in point] for point in rows], goal_scale, fixed_names,
-               [e.numel() for e in groups])
+               [e.numel() for e in groups], update)
 
 
 def _goal(objective, outputs, design, key):
@@ -330,6 +332,13 @@ def _goal(objective, outputs, design, key):
     return goal
 
 
+def _station_wise(objective, sense: str) -> bool:
+    """True for a path output's peak minimised (``max_*``) or its lowest value maximised
+    (``min_*``): a min-max, bounded at every station (:func:`_objective_rows`)."""
+    return (isinstance(objective, str) and objective in PATH_CONSTRAINTS
+            and (sense == "minimize") == objective.startswith("max_"))
+
+
 def _objective_rows(objective, sense: str, outputs: dict, goal):
     """The values the epigraph bounds the objective by: for the peak of a path output
     minimised (``max_temperature`` ...) or its lowest value maximised (``min_mach_*``),
@@ -337,19 +346,16 @@ def _objective_rows(objective, sense: str, outputs: dict, goal):
 
     The peak over the stations, ``mmax``, has a kink wherever the hottest station changes
     from one to the next, and a minimised peak sits on such a kink: IPOPT's L-BFGS steps
-    cross it back and forth and never meet the tolerance (M10, peak temperature under a
-    power floor: the best point in 7 iterations, then 200 without converging). Bounding
-    each station instead, ``t >= T_i``, is the same optimum, every row smooth. The other
-    sense (a peak maximised) is no such min-max: its optimum is a smooth maximum of one
-    station, and the scalar serves.
+    cross it back and forth and never meet the tolerance. Bounding each station instead,
+    ``t >= T_i``, is the same optimum, every row smooth. The other sense (a peak
+    maximised) is no such min-max: its optimum is a smooth maximum of one station, and
+    the scalar serves.
 
     Over two ducts (``max_temperature``: the combustor's and the generator's rows) the
     generator's first station is the combustor's exit, the same state: that row is left
-    out, since two identical rows both active stall IPOPT (the same M10 case with the
-    BFGS update: 200 iterations at 2949.0 K with the duplicate, 18 at 2948.8 K without)."""
-    if not (isinstance(objective, str) and objective in PATH_CONSTRAINTS):
-        return goal
-    if (sense == "minimize") != objective.startswith("max_"):
+    out, since two identical rows both active stall IPOPT (docs/model-notes.md, "Path
+    objectives, flat and degenerate problems", for the measurements)."""
+    if not _station_wise(objective, sense):
         return goal
     first, *downstream = [ca.vec(outputs[r]) for r in PATH_CONSTRAINTS[objective]]
     return ca.vertcat(first, *[rows[1:] for rows in downstream])
@@ -391,9 +397,8 @@ def ipopt(name: str, nlp: dict, max_iter: int, tolerance: float,
     (:func:`_objective_rows`). There the Lagrangian's Hessian is the multiplier-weighted
     sum of the stations' own, of either sign, and nearly zero along the directions in
     which the peak moves only through the thermal balance; BFGS skips every update with
-    no positive curvature and crawls: the peak generator temperature at M14 and the
-    lowest generator Mach number at M12 under a power floor ran to 200 iterations with
-    BFGS and solve in 13 and 39 with SR1 (docs/model-notes.md, "Path objectives").
+    no positive curvature and crawls, SR1 needs none (docs/model-notes.md, "Path
+    objectives, flat and degenerate problems", for the problems measured).
 
     Only the derivatives IPOPT uses are built: the constraint Jacobian (forward mode, a
     few variables) and the objective's gradient. CasADi would also build, by default, the
