@@ -258,6 +258,24 @@ def test_a_multi_point_peak_objective_solves_at_each_points_optimum(aggregate):
         else max(p.objective_exact for p in r.points), rel=1e-12)
 
 
+def test_a_multi_point_peak_objective_weighs_the_points():
+    """The mean of the peaks is weighted: M10 and M14 sharing every variable, M14 of
+    weight 0, the design is M10's own optimum (with each point's epigraph variable
+    counted alike it would also lower M14's peak)."""
+    case = CASES[0]
+    problem = MultiPointProblem(
+        name="peaks-weighted", machs=(10, 14), weights=(1.0, 0.0),
+        shared_variables=case.problem().design_variables, point_variables=(),
+        objective="max_temperature", sense="minimize",
+        constraints=[Bound("electric_power", 1.0e6)])
+    r, alone = ms.optimise(problem), solve(case)
+    assert r.success and r.status == "Solve_Succeeded", (r.status, r.iterations)
+    assert r.objective == pytest.approx(alone.objective, rel=1e-6)
+    for name in case.variables:
+        span = np.subtract(*case.bounds(name)[::-1])
+        assert r.design[name] == pytest.approx(alone.design[name], abs=1e-4 * span), name
+
+
 def _power(load_factor, field):
     return ms.evaluate(11, magnetic_field=field, load_factor=load_factor,
                        choke_rule=False).electric_power
