@@ -11,6 +11,7 @@ with ``evaluate``'s own, and the Mach-range and missing-input rules with their e
 import contextlib
 import io
 import math
+import pickle
 import pathlib
 import re
 
@@ -175,3 +176,13 @@ def test_both_functions_take_the_configs_defaults(config, monkeypatch):
                 f(**given, magnetic_field=1.0)
             given["seed_mass_fraction"] = 0.01
         assert float(f(**given)["seed"]) == given.get("seed_mass_fraction", 0.0)
+
+
+def test_a_pickled_engine_function_keeps_its_checks():
+    """As Dask or multiprocessing send it: still an EngineFunction, the Mach range checked."""
+    general = pickle.loads(pickle.dumps(engine_function()))
+    assert isinstance(general, engine.EngineFunction)
+    with pytest.raises(ms.InputError, match="^mach: 30 is outside"):
+        general(mach=30.0)
+    assert float(general(mach=12.0)["total_isp"]) == pytest.approx(ms.evaluate(12).total_isp,
+                                                                   rel=1e-12)
