@@ -338,5 +338,10 @@ def stations(outputs, design):
 
 
 def test_an_objective_of_several_numbers_is_a_problem_error():
+    """In optimise and, before any build, in check (check_callables)."""
+    from mhdscram.design.core import check_callables
     with pytest.raises(ms.ProblemError, match="objective.minimize.*stations returned"):
         ms.optimise(CASES[0].problem(), objective=stations)
+    problem = Problem(**{**_fields(CASES[0].problem()), "objective": f"{__name__}:stations"})
+    with pytest.raises(ms.ProblemError, match=r"objective.minimize.*stations returned \d+ "):
+        check_callables(problem)

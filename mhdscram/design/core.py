@@ -148,7 +148,8 @@ def _checked(item, outputs, design, key):
 def check_callables(problem, source: str = "<problem>") -> None:
     """Call the problem's Python objective and constraints once, on numbers: the exact
     model at the problem's start (the first point). Raises ProblemError naming the key and
-    ``module:function`` of the first that raises or returns what is not a number."""
+    ``module:function`` of the first that raises or returns what is not a number (an
+    objective: not one number)."""
     from ..engine import flowpath, outputs as engine_outputs
 
     points = as_points(problem)
@@ -168,7 +169,7 @@ def check_callables(problem, source: str = "<problem>") -> None:
         return  # the start itself cannot be evaluated: the solve will say so
     for key, item in items:
         try:
-            _checked(item, numbers, design, key)
+            (_goal if key.startswith("objective.") else _checked)(item, numbers, design, key)
         except ProblemError as error:
             raise ProblemError(error.issues, source) from None
 
