@@ -23,14 +23,17 @@ A problem (:class:`~mhdscram.design.problem.Problem`, one flight Mach number, or
   ``t >= -sign * f``): ``aggregate="mean"`` uses the weighted mean of the points'
   objectives (one point: the objective itself), ``"worst"`` the worst point's (one
   epigraph row per point). The engine then appears only in ``g``, so an IPOPT iteration
-  costs one engine evaluation and one forward Jacobian per point.
+  costs one engine evaluation and one forward Jacobian per point. A minimised peak of a
+  path output (a maximised lowest value) is bounded at every station instead, one
+  epigraph variable per point for ``"mean"`` (:func:`_objective_rows`).
 
 The engine is the smooth formulation (``EngineConfig(formulation="smooth")``): every
 output is twice differentiable, and so is every row IPOPT sees but where a path
 constraint's extreme moves from one station to the next (a kink of the size of the
 difference between neighbouring stations); gradients and Jacobians are CasADi's AD
-through the marches and the rootfinders; the Hessian is L-BFGS (an exact Hessian
-through the rootfinders costs more than it saves: docs/model-notes.md). After IPOPT,
+through the marches and the rootfinders; the Hessian is L-BFGS, SR1-updated for a
+station-wise objective (:func:`ipopt`; an exact Hessian through the rootfinders costs more
+than it saves: docs/model-notes.md). After IPOPT,
 :func:`solve` clips the optimum into its bounds (IPOPT's bound slack leaves a variable up
 to ~1e-8 outside), re-evaluates every point with the exact model in the caller's
 configuration, and reports the active and violated constraints and bounds, and timings.
@@ -145,7 +148,8 @@ def _checked(item, outputs, design, key):
 def check_callables(problem, source: str = "<problem>") -> None:
     """Call the problem's Python objective and constraints once, on numbers: the exact
     model at the problem's start (the first point). Raises ProblemError naming the key and
-    ``module:function`` of the first that raises or returns what is not a number."""
+    ``module:function`` of the first that raises or returns what is not a number (an
+    objective: not one number)."""
     from ..engine import flowpath, outputs as engine_outputs
 
     points = as_points(problem)
@@ -165,7 +169,7 @@ def check_callables(problem, source: str = "<problem>") -> None:
         return  # the start itself cannot be evaluated: the solve will say so
     for key, item in items:
         try:
-            _checked(item, numbers, design, key)
+            (_goal if key.startswith("objective.") else _checked)(item, numbers, design, key)
         except ProblemError as error:
             raise ProblemError(error.issues, source) from None
 
@@ -200,7 +204,9 @@ def _kind(item) -> str:
 class Nlp:
     """A built NLP: IPOPT, the evaluator of every point's objective and constraint rows
     (``probe(x, p) -> [goal per point] + [rows of point 0] + [rows of point 1] ...``),
-    the epigraph's start, the constraints' kinds, scales and row counts per point."""
+    the epigraph's start (each epigraph variable's value at a design), the constraints'
+    kinds, scales and row counts per point, the epigraph rows of each epigraph variable
+    and the quasi-Newton update of IPOPT's Hessian (:func:`ipopt`)."""
 
     solver: ca.Function
     probe: ca.Function
@@ -210,6 +216,8 @@ class Nlp:
     sizes: list
     goal_scale: float
     fixed_names: tuple
+    epigraph_sizes: list
+    hessian_update: str
 
 
 MAX_CACHED = 16
@@ -278,11 +286,12 @@ def _build(problem: MultiPointProblem, objective, items, config: EngineConfig) -
     ns, npv = len(problem.shared_variables), len(problem.point_variables)
     x = ca.MX.sym("x", ns + n * npv)
     p = ca.MX.sym("p", len(fixed_names) + n + ns + n * npv)
-    goals, rows = [], []
+    goals, goal_rows, rows = [], [], []
     for i, mach in enumerate(problem.machs):
         design = _point_design(x, p, problem, i, fixed_names)
         outputs = point_engine(mach, config).call({k: design[k] for k in DESIGN})
-        goals.append(_checked(objective, outputs, design, f"objective.{problem.sense}"))
+        goals.append(_goal(objective, outputs, design, f"objective.{problem.sense}"))
+        goal_rows.append(_objective_rows(objective, problem.sense, outputs, goals[-1]))
         rows.append([_rows(b, _checked(b, outputs, design, f"constraints.{_name(b)}"), config)
                      for b in items])
     probe = ca.Function("design_probe", [x, p], goals + [r for point in rows for r in point])
@@ -296,20 +305,74 @@ def _build(problem: MultiPointProblem, objective, items, config: EngineConfig) -
         [as_array(first[n + i * len(items) + k]) for i in range(n)]))
         for k, (b, kind) in enumerate(zip(items, kinds))]
     sign = -1.0 if problem.sense == "maximize" else 1.0
-    t = ca.MX.sym("t")
-    if problem.aggregate == "worst":
-        epigraph = [sign * goal / goal_scale for goal in goals]
-    else:
-        epigraph = [sign * sum(p[len(fixed_names) + i] * goals[i] for i in range(n)) / goal_scale]
-    g = ca.vertcat(*[t - e for e in epigraph],
+    weights = [p[len(fixed_names) + i] for i in range(n)]
+    groups, coefficients = _epigraph_groups([sign * r / goal_scale for r in goal_rows],
+                                            weights, problem.aggregate)
+    t = ca.MX.sym("t", len(groups))
+    g = ca.vertcat(*[t[j] - group for j, group in enumerate(groups)],
                    *[r / scales[k] for point in rows for k, r in enumerate(point)])
+    f = sum(c * t[j] for j, c in enumerate(coefficients))
+    update = "sr1" if _station_wise(objective, problem.sense) else "bfgs"
     solver = cache.persistent_function(  # compiled once per machine, not per process
         "nlp", (_structure_key(problem, objective, items, config), goal_scale, scales),
-        lambda: ipopt("design", {"x": ca.vertcat(x, t), "p": p, "f": t, "g": g},
-                      problem.max_iter, problem.tolerance))
-    start = ca.Function("epigraph_start", [x, p], [ca.mmax(ca.vertcat(*epigraph))])
+        lambda: ipopt("design", {"x": ca.vertcat(x, t), "p": p, "f": f, "g": g},
+                      problem.max_iter, problem.tolerance, update))
+    start = ca.Function("epigraph_start", [x, p], [ca.vertcat(*[ca.mmax(e) for e in groups])])
     return Nlp(solver, probe, start, kinds, scales,
-               [[r.numel() for r in point] for point in rows], goal_scale, fixed_names)
+               [[r.numel() for r in point] for point in rows], goal_scale, fixed_names,
+               [e.numel() for e in groups], update)
+
+
+def _goal(objective, outputs, design, key):
+    """The objective at one point as an MX scalar (a callable may return a constant); a
+    callable that returns more than one number is a ProblemError naming ``key``."""
+    goal = ca.MX(_checked(objective, outputs, design, key))
+    if goal.numel() != 1:
+        raise ProblemError([(None, key, f"{objective_name(objective)} returned "
+                                        f"{goal.numel()} values, not one number")])
+    return goal
+
+
+def _station_wise(objective, sense: str) -> bool:
+    """True for a path output's peak minimised (``max_*``) or its lowest value maximised
+    (``min_*``): a min-max, bounded at every station (:func:`_objective_rows`)."""
+    return (isinstance(objective, str) and objective in PATH_CONSTRAINTS
+            and (sense == "minimize") == objective.startswith("max_"))
+
+
+def _objective_rows(objective, sense: str, outputs: dict, goal):
+    """The values the epigraph bounds the objective by: for the peak of a path output
+    minimised (``max_temperature`` ...) or its lowest value maximised (``min_mach_*``),
+    every marched station's value (its rows), else the objective itself.
+
+    The peak over the stations, ``mmax``, has a kink wherever the hottest station changes
+    from one to the next, and a minimised peak sits on such a kink: IPOPT's L-BFGS steps
+    cross it back and forth and never meet the tolerance. Bounding each station instead,
+    ``t >= T_i``, is the same optimum, every row smooth. The other sense (a peak
+    maximised) is no such min-max: its optimum is a smooth maximum of one station, and
+    the scalar serves.
+
+    Over two ducts (``max_temperature``: the combustor's and the generator's rows) the
+    generator's first station is the combustor's exit, the same state: that row is left
+    out, since two identical rows both active stall IPOPT (docs/model-notes.md, "Path
+    objectives, flat and degenerate problems", for the measurements)."""
+    if not _station_wise(objective, sense):
+        return goal
+    first, *downstream = [ca.vec(outputs[r]) for r in PATH_CONSTRAINTS[objective]]
+    return ca.vertcat(first, *[rows[1:] for rows in downstream])
+
+
+def _epigraph_groups(values, weights, aggregate: str):
+    """(groups, coefficients) of the epigraph: IPOPT minimises sum_j c_j t_j subject to
+    ``t_j >= every row of group j``. ``values``: each point's objective rows (to
+    minimise, scaled). "worst": one t over every point's rows; "mean" of scalar
+    objectives: one t over their weighted mean; "mean" of path objectives: one t per
+    point, weighted (the mean of the points' peaks)."""
+    if aggregate == "worst":
+        return [ca.vertcat(*values)], [1.0]
+    if all(v.numel() == 1 for v in values):
+        return [sum(w * v for w, v in zip(weights, values))], [1.0]
+    return list(values), list(weights)
 
 
 def _rows(item, value, config: EngineConfig):
@@ -325,8 +388,18 @@ def _rows(item, value, config: EngineConfig):
     return ca.vertcat(ca.mmin(value), ca.mmax(value))
 
 
-def ipopt(name: str, nlp: dict, max_iter: int, tolerance: float) -> ca.Function:
-    """IPOPT as every mhdscram NLP uses it: L-BFGS Hessian, silent, the problem's limits.
+def ipopt(name: str, nlp: dict, max_iter: int, tolerance: float,
+          update: str = "bfgs") -> ca.Function:
+    """IPOPT as every mhdscram NLP uses it: a limited-memory Hessian, silent, the problem's
+    limits.
+
+    ``update`` is the quasi-Newton update of that Hessian: ``"bfgs"`` (IPOPT's default,
+    positive definite), or ``"sr1"`` for an objective bounded at every station
+    (:func:`_objective_rows`). There the Lagrangian's Hessian is the multiplier-weighted
+    sum of the stations' own, of either sign, and nearly zero along the directions in
+    which the peak moves only through the thermal balance; BFGS skips every update with
+    no positive curvature and crawls, SR1 needs none (docs/model-notes.md, "Path
+    objectives, flat and degenerate problems", for the problems measured).
 
     Only the derivatives IPOPT uses are built: the constraint Jacobian (forward mode, a
     few variables) and the objective's gradient. CasADi would also build, by default, the
@@ -335,7 +408,8 @@ def ipopt(name: str, nlp: dict, max_iter: int, tolerance: float) -> ca.Function:
     compile cost 10 of the 26 s of a first ``mhdscram optimise`` (docs/performance.md).
     """
     return ca.nlpsol(name, "ipopt", nlp, {
-        "ipopt.hessian_approximation": "limited-memory", "ipopt.print_level": 0,
+        "ipopt.hessian_approximation": "limited-memory",
+        "ipopt.limited_memory_update_type": update, "ipopt.print_level": 0,
         "ipopt.max_iter": max_iter, "ipopt.tol": tolerance, "ipopt.sb": "yes",
         "print_time": False, "calc_lam_p": False, "no_nlp_grad": True})
 
@@ -611,7 +685,7 @@ def _bounds(nlp, problem, items, scales=None):
     """(lbx, ubx, lbg, ubg) of a built NLP for the problem's bounds, scaled as IPOPT sees
     them (the variables by ``scales``, default their references)."""
     n = len(problem.machs)
-    lbg = [0.0] * (n if problem.aggregate == "worst" else 1)
+    lbg = [0.0] * sum(nlp.epigraph_sizes)
     ubg = [np.inf] * len(lbg)
     for i in range(n):
         for b, size, s in zip(items, nlp.sizes[i], nlp.scales):
@@ -627,11 +701,12 @@ def _bounds(nlp, problem, items, scales=None):
 def _run(nlp, x0, p0, bounds):
     """IPOPT from x0: (the optimum clipped into its bounds, IPOPT's stats)."""
     lower, upper, lbg, ubg = bounds
+    m = len(nlp.epigraph_sizes)
     with quiet():
-        t0 = float(nlp.epigraph_start(x0, p0))
-        solution = nlp.solver(x0=list(x0) + [t0], p=p0, lbx=list(lower) + [-np.inf],
-                              ubx=list(upper) + [np.inf], lbg=lbg, ubg=ubg)
-    x_opt = np.clip(np.array(solution["x"]).ravel()[:-1], lower, upper)  # IPOPT's 1e-8 slack
+        t0 = list(as_array(nlp.epigraph_start(x0, p0)))
+        solution = nlp.solver(x0=list(x0) + t0, p=p0, lbx=list(lower) + [-np.inf] * m,
+                              ubx=list(upper) + [np.inf] * m, lbg=lbg, ubg=ubg)
+    x_opt = np.clip(np.array(solution["x"]).ravel()[:-m], lower, upper)  # IPOPT's 1e-8 slack
     return x_opt, nlp.solver.stats()
 
 
