@@ -430,8 +430,10 @@ def _load(path: Path) -> ca.Function | None:
     if checked is None:
         return None
     text, fields = checked
+    del checked  # one copy of the text at a time (an NLP's is tens of MB)
     try:
-        text = _relocated(text, fields, load_directory()).decode("ascii")
+        text = _relocated(text, fields, load_directory())
+        text = text.decode("ascii")
         return ca.StringDeserializer(text).unpack()
     except (OSError, RuntimeError, UnicodeDecodeError):
         return None
