@@ -89,6 +89,8 @@ DEFAULT_LIMIT_MB = 300.0
 """Cap on the entries' total size [MB] when ``MHDSCRAM_CACHE_MAX_MB`` is not set."""
 FORMAT = b"mhdscram-cache-entry 1"
 """First word of an entry's header line (a new layout gets a new tag)."""
+HEADER_LIMIT = 1 << 20
+"""Longest header line read [bytes] (a longer one is no entry of this format)."""
 COMPRESSION_LEVEL = 1
 """zlib level of an entry's body: level 1 packs CasADi's two-letters-a-byte text about
 six times (level 6 seven times, at three times the compile time)."""
@@ -171,9 +173,14 @@ def trusted() -> bool:
     if str(root) not in _TRUST:
         try:
             root.mkdir(parents=True, exist_ok=True, mode=0o700)
-            _TRUST[str(root)] = _owned_and_private(root)
         except OSError:
-            _TRUST[str(root)] = not root.exists() or _owned_and_private(root)
+            pass  # not there and cannot be made: nothing to read, and writes will warn
+        try:
+            _TRUST[str(root)] = _owned_and_private(root)
+        except (FileNotFoundError, NotADirectoryError):
+            _TRUST[str(root)] = True
+        except OSError:
+            _TRUST[str(root)] = False
         if not _TRUST[str(root)]:
             _warn_once(f"refusing {root}: it is not yours or other users may write it (it "
                        "would hold machine code that is loaded and run); compiled functions "
@@ -384,7 +391,7 @@ def _checked_text(path: Path) -> bytes | None:
         with open(path, "rb") as file:
             if os.fstat(file.fileno()).st_uid != os.getuid():
                 return None
-            tag, _, header = file.readline().rstrip(b"\n").rpartition(b" {")
+            tag, _, header = file.readline(HEADER_LIMIT).rstrip(b"\n").rpartition(b" {")
             body = file.read()
         header = json.loads(b"{" + header)
         if tag != FORMAT or len(body) != header["bytes"] \
@@ -456,6 +463,8 @@ def _at_exit():
     mine = _LOAD_DIRECTORY.pop(os.getpid(), None)
     if mine is not None:
         shutil.rmtree(mine, ignore_errors=True)
+    if not _TRUST.get(str(directory()), False):
+        return  # a refused directory, or one never used: leave it as it is
     root = directory() / "build"
     for other in root.glob("load-*-*") if root.is_dir() else ():
         pid = other.name.split("-")[1]
@@ -547,9 +556,10 @@ def _timings() -> dict:
 
 
 def expected_seconds(role: str, spec) -> float | None:
-    """How long a build of ``role`` for ``spec`` took on this machine last time: the same
-    function (an earlier model version), else the last build of that role with the same
-    physics (:func:`_physics`); None when there is no such measurement."""
+    """How long a build of ``role`` for ``spec`` took on this machine: the same function's
+    last build (an earlier model version), else the longest build of that role with the
+    same physics (:func:`_physics`: a first build of a new problem may compile what the
+    others found compiled); None when there is no such measurement."""
     measured = _timings()
     for key_ in _timing_keys(role, spec):
         if isinstance(measured.get(key_), (int, float)):
@@ -562,7 +572,11 @@ def _record(role: str, spec, seconds: float):
     if not usable() or _ADDRESS.search(repr(spec)):
         return
     measured = _timings()
-    measured.update(dict.fromkeys(_timing_keys(role, spec), round(seconds, 2)))
+    same, physics = _timing_keys(role, spec)
+    earlier = measured.get(physics)
+    measured[same] = round(seconds, 2)  # the same function: its own last build
+    measured[physics] = round(max(seconds, earlier if isinstance(earlier, (int, float))
+                                  else 0.0), 2)  # its role and physics: the longest seen
     tmp = None
     try:
         fd, tmp = tempfile.mkstemp(dir=directory(), prefix="timings", suffix=".tmp")
