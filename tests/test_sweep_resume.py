@@ -87,3 +87,23 @@ def test_solve_sweep_warm_starts_only_from_a_successful_solve(monkeypatch):
     results = list(core.solve_sweep([problem] * 3))
     assert [r.success for r in results] == [True, False, True]
     assert [s["magnetic_field"] for s in seen] == [0.5, 1.1, 1.1]
+
+
+def test_a_warm_start_outside_the_next_problems_bounds_starts_on_its_bound(monkeypatch):
+    """A chain over a bound (``design_variables.magnetic_field.upper``) hands on a start
+    the next problem's box may not hold: that problem starts on its bound, not with a
+    ProblemError (which failed every later point of the chain)."""
+    seen = []
+
+    def fake_solve(problem, objective=None, constraints=(), *, config=None):
+        seen.append({v.name: v.initial for v in problem.design_variables})
+        return SimpleNamespace(success=True, design={"magnetic_field": 2.0, "load_factor": 1.2,
+                                                     "generator_angle_deg": 15.0})
+
+    monkeypatch.setattr(core, "solve", fake_solve)
+    problems = [ms.load_problem(BASE_CASE, [f"design_variables.magnetic_field.upper={b}",
+                                            "design_variables.load_factor.lower=1.5"])
+                for b in (2.5, 1.5)]
+    list(core.solve_sweep(problems, start={"magnetic_field": 2.4, "load_factor": 1.6}))
+    assert seen == [{"generator_angle_deg": 0.0, "magnetic_field": 2.4, "load_factor": 1.6},
+                    {"generator_angle_deg": 15.0, "magnetic_field": 1.5, "load_factor": 1.5}]

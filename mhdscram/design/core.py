@@ -715,10 +715,16 @@ def solve_sweep(problems: Iterable, *, start: dict | None = None, warm_start: bo
 
 
 def _started(problem, start):
+    """``problem`` started from ``start`` (design input -> value), each value clipped into
+    its variable's bounds: a warm start from a problem with other bounds (a sweep over a
+    bound) may lie outside them."""
     if not start:
         return problem
     points = as_points(problem)
-    return problem.with_initial({k: v for k, v in start.items() if k in points.variable_names})
+    bounds = {v.name: (v.lower, v.upper)
+              for v in (*points.shared_variables, *points.point_variables)}
+    return problem.with_initial({k: min(max(v, bounds[k][0]), bounds[k][1])
+                                 for k, v in start.items() if k in bounds})
 
 
 def objective_name(objective) -> str:
