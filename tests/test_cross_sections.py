@@ -42,4 +42,5 @@ def test_the_table_covers_every_fit_and_its_range():
 @pytest.mark.parametrize("species", sorted(BEDICK_TABLE_5))
 def test_every_fit_equals_bedicks_table_at_three_temperatures(species):
     for T, expected in zip(TEMPERATURES, BEDICK_TABLE_5[species]):
-        assert float(cross_section(species, T)) == pytest.approx(expected, rel=1e-12), T
+        # abs=0: pytest's default 1e-12 absolute tolerance would pass any Q of 1e-19 m^2
+        assert float(cross_section(species, T)) == pytest.approx(expected, rel=1e-12, abs=0), T

@@ -56,7 +56,7 @@ def test_cross_section_is_the_fit_inside_and_its_end_tangent_outside(species):
     for end, outside in zip(FIT_RANGE, (900.0, 4300.0)):
         slope = 2.0 * b * end + c
         expected = _fit(species, end) + slope * (outside - end)
-        assert cross_section(species, outside) == pytest.approx(expected, rel=1e-12)
+        assert cross_section(species, outside) == pytest.approx(expected, rel=1e-12, abs=0)
         # slope continuous at the end: a central difference across it is off by b h / 2
         # (the curvature jumps), 1e-7 relative with h = 1e-4 K; rounding adds 1e-8.
         h = 1e-4
@@ -66,11 +66,12 @@ def test_cross_section_is_the_fit_inside_and_its_end_tangent_outside(species):
 
 
 def test_cross_section_magnitudes_at_3000K():
-    """Hand values of table 5 at 3000 K (m^2): pins a mistyped coefficient."""
+    """Hand values of table 5 at 3000 K (m^2): pins a mistyped coefficient (abs=0: pytest's
+    default absolute tolerance, 1e-12, would accept any cross section)."""
     expected = {"H2O": 3.100e-19, "KOH": 6.5e-18, "K": 3.142e-18, "N2": 8.642e-20,
                 "H2": 1.268e-19, "Cs": 5e-18}
     for species, q in expected.items():
-        assert cross_section(species, 3000.0) == pytest.approx(q, rel=2e-3), species
+        assert cross_section(species, 3000.0) == pytest.approx(q, rel=2e-3, abs=0), species
 
 
 @pytest.mark.parametrize("species, stand_in", [
