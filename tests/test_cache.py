@@ -118,6 +118,23 @@ def test_ctrl_c_during_a_compile_leaves_nothing_behind(tmp_path):
     assert not list((tmp_path / "cache").glob(f"*{cache.SUFFIX}"))
 
 
+def test_compile_files_go_when_an_hour_old(private_cache):
+    """Files a killed process left in build/ are removed at exit once an hour old
+    (docs/performance.md), younger ones (another process's compile) are kept."""
+    import time
+
+    build = private_cache / "build"
+    build.mkdir(parents=True)
+    now = time.time()
+    ages = {"jit_tmp_old.c": 3660.0, "jit_tmp_young.c": 3540.0,
+            "tmp_casadi_compiler_shell_old": 7200.0}
+    for name, age in ages.items():
+        (build / name).write_text("int x;\n")
+        os.utime(build / name, (now - age, now - age))
+    cache._remove_stale_build_files()
+    assert sorted(p.name for p in build.iterdir()) == ["jit_tmp_young.c"]
+
+
 def _tiny(scale: float) -> ca.Function:
     x = ca.SX.sym("x")
     return ca.Function("tiny", [x], [scale * ca.sin(x) + x**2], cache.jit_options())

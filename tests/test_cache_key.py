@@ -84,3 +84,12 @@ def test_an_entry_is_written_beside_its_place_and_renamed_into_it(private_cache)
     assert not os.path.exists(written) and final.is_file()
     loaded = cache.persistent_function("plain", "atomic", lambda: pytest.fail("not loaded"))
     assert float(loaded(2.0)) == 6.0
+
+
+@pytest.mark.parametrize("value, on", [("0", False), ("false", False), ("no", False),
+                                       ("off", False), (" OFF ", False), ("False", False),
+                                       ("1", True), ("yes", True), ("on", True)])
+def test_every_documented_spelling_switches_the_cache(value, on, monkeypatch):
+    """MHDSCRAM_CACHE=0, false, no or off (any case) switches the cache off."""
+    monkeypatch.setenv(cache.ENV_SWITCH, value)
+    assert cache.enabled() is on

@@ -100,6 +100,15 @@ def test_interrupt_and_resume_gives_the_identical_csv(tmp_path):
     assert again.computed == 0
 
 
+def test_csv_cells_are_written_as_documented():
+    """docs/studies.md: floats at full precision (shortest round trip), booleans as
+    true/false, missing values empty."""
+    from mhdscram.studies.sweep import _csv_text
+
+    assert [_csv_text(v) for v in (True, False, None, 0.1 + 0.2, 3, "ok")] == \
+        ["true", "false", "", "0.30000000000000004", "3", "ok"]
+
+
 def test_a_journal_line_cut_short_is_ignored(tmp_path):
     s = small()
     run_sweep(s, tmp_path, progress=False)

@@ -107,3 +107,35 @@ def test_a_warm_start_outside_the_next_problems_bounds_starts_on_its_bound(monke
     list(core.solve_sweep(problems, start={"magnetic_field": 2.4, "load_factor": 1.6}))
     assert seen == [{"generator_angle_deg": 0.0, "magnetic_field": 2.4, "load_factor": 1.6},
                     {"generator_angle_deg": 15.0, "magnetic_field": 1.5, "load_factor": 1.5}]
+
+
+def test_a_grids_warm_start_chains_run_along_its_last_parameter():
+    """docs/studies.md: in a grid the chains are the lines along the last parameter; in a
+    paired sweep, blocks of chunk_size."""
+    grid = Sweep("c", "optimise", BASE_CASE, {"fixed.conductivity": [80.0, 100.0, 120.0],
+                                              "constraints.max_temperature.upper": [3400.0,
+                                                                                    3500.0]})
+    assert grid.chains() == [[0, 1], [2, 3], [4, 5]]
+    assert grid.points()[:2] == [{"fixed.conductivity": 80.0,
+                                  "constraints.max_temperature.upper": 3400.0},
+                                 {"fixed.conductivity": 80.0,
+                                  "constraints.max_temperature.upper": 3500.0}]
+    paired = Sweep("c", "optimise", BASE_CASE, {"fixed.conductivity": [80.0, 90.0, 100.0,
+                                                                       110.0, 120.0]},
+                   combine="paired", chunk_size=2)
+    assert paired.chains() == [[0, 1], [2, 3], [4]]
+
+
+def test_a_rerun_computes_only_the_missing_points(tmp_path, monkeypatch):
+    """docs/studies.md: run the same sweep again and only the missing points are computed
+    (not computed again and dropped)."""
+    s = Sweep("missing", "evaluate", {"mach": 8}, {"magnetic_field": [0.25, 0.5, 1.0]})
+    run_sweep(s, tmp_path, progress=False)
+    journal = tmp_path / "points.jsonl"
+    journal.write_text("".join(journal.read_text().splitlines(keepends=True)[:2]))
+    computed = []
+    real = sweep_module._evaluate_row
+    monkeypatch.setattr(sweep_module, "_evaluate_row",
+                        lambda inputs: computed.append(inputs["magnetic_field"]) or real(inputs))
+    resumed = run_sweep(s, tmp_path, progress=False)
+    assert computed == [1.0] and (resumed.computed, resumed.reused) == (1, 2)
