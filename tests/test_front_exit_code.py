@@ -41,3 +41,23 @@ def test_front_exits_2_when_a_point_is_not_solved(points, code, tmp_path, monkey
     assert ("not solved" in err) == (code == 2)
     written = json.loads((tmp_path / "front.json").read_text())
     assert [p["success"] for p in written["points"]] == [p.success for p in points]
+
+
+def test_front_table_is_front_json(tmp_path, monkeypatch, capsys):
+    """The printed rows (eps and P in MW, Isp, each variable, solved) are front.json's
+    points (exact-model figures, not the smooth ones), to the printed precision."""
+    from test_printed_tables import close
+
+    points = [_point(0.0), _point(4e6, success=False), _point(8e6, rejected=True)]
+    monkeypatch.setattr(front_module, "trade_off_front", lambda problem, n: _front(points))
+    main(["front", "--mach", "12", "-n", "3", "-o", str(tmp_path)])
+    lines = capsys.readouterr().out.splitlines()
+    top = next(i for i, line in enumerate(lines) if line.split()[:2] == ["eps", "[MW]"])
+    written = json.loads((tmp_path / "front.json").read_text())["points"]
+    for line, p in zip(lines[top + 1:top + 1 + len(points)], written):
+        eps, power, isp, *design, solved = line.split()
+        assert close(eps, p["epsilon"] / 1e6)
+        assert close(power, None if p["electric_power"] is None else p["electric_power"] / 1e6)
+        assert close(isp, p["isp"])
+        assert all(close(cell, p["design"][name]) for cell, name in zip(design, VARIABLES))
+        assert solved == str(p["success"])
