@@ -339,8 +339,8 @@ def test_sigint_stops_a_parallel_sweep_at_once_and_it_resumes(tmp_path):
     os.killpg(run.pid, signal.SIGINT)  # as Ctrl-C in a terminal: the whole group
     start = time.monotonic()
     _, err = run.communicate(timeout=30.0)
-    assert time.monotonic() - start < 15.0
-    assert run.returncode == 130 and "run the same command again to resume" in err
+    assert time.monotonic() - start < 15.0, err
+    assert run.returncode == 130 and "run the same command again to resume" in err, err
     assert "Traceback" not in err
 
     def group_alive():
@@ -354,7 +354,7 @@ def test_sigint_stops_a_parallel_sweep_at_once_and_it_resumes(tmp_path):
     while group_alive() and time.monotonic() < deadline:
         time.sleep(0.1)
     assert not group_alive()  # no worker left behind
-    assert len(journal.read_text().splitlines()) == 2
+    assert len(journal.read_text().splitlines()) == 2, journal.read_text()
     resumed = run_sweep(load_sweep(path), out, progress=False)
     assert (resumed.reused, resumed.computed) == (2, 4)
 
