@@ -3,7 +3,6 @@ never a failed point's design as a start (docs/studies.md, mhdscram/studies/swee
 
 from types import SimpleNamespace
 
-import pytest
 
 import mhdscram as ms
 from mhdscram.design import core
