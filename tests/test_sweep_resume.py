@@ -1,8 +1,8 @@
 """What a sweep's resume and warm starts may reuse: never a point computed with another base,
-never a failed point's design as a start (docs/studies.md, mhdscram/studies/sweep.py)."""
+never a failed point's design as a start, never a point computed twice (docs/studies.md,
+mhdscram/studies/sweep.py)."""
 
 from types import SimpleNamespace
-
 
 import mhdscram as ms
 from mhdscram.design import core
