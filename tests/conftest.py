@@ -1,5 +1,7 @@
 """Shared test helpers."""
 
+import signal
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -20,3 +22,11 @@ def printed_tolerance(printed: str, rel: float) -> float:
     digits = printed.split(".")[1] if "." in printed else ""
     half_unit = 0.5 * 10.0 ** (-len(digits))
     return rel + half_unit / abs(float(printed))
+
+
+def default_sigint() -> None:
+    """``preexec_fn`` of a subprocess that a test interrupts with SIGINT: SIGINT back at its
+    default. A test run started in the background by a non-interactive shell (``pytest &``
+    in a script) inherits SIGINT ignored, and Python then installs no KeyboardInterrupt
+    handler: the interrupt would never arrive and the test would hang, not test."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)

@@ -24,6 +24,8 @@ from mhdscram import numerics as nx
 from mhdscram.config import EngineConfig
 from mhdscram.engine import BASE_CASE, DESIGN, engine_function
 
+from conftest import default_sigint
+
 needs_compiler = pytest.mark.skipif(cache.compiler() is None, reason="no C compiler on PATH")
 
 
@@ -102,7 +104,7 @@ def test_ctrl_c_during_a_compile_leaves_nothing_behind(tmp_path):
     env.pop("MHDSCRAM_CACHE", None)
     run = subprocess.Popen([sys.executable, "-c", textwrap.dedent(INTERRUPTED)], env=env,
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                           start_new_session=True)
+                           start_new_session=True, preexec_fn=default_sigint)
     assert run.stdout.readline().strip() == "building"
     build = tmp_path / "cache" / "build"
     deadline = time.time() + 120

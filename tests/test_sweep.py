@@ -12,6 +12,8 @@ from mhdscram.design.problem import ProblemError
 from mhdscram.cli import main
 from mhdscram.studies.sweep import Sweep, load_sweep, run_sweep, sweep_from_text
 
+from conftest import default_sigint
+
 ROOT = Path(__file__).resolve().parents[1]
 BASE_CASE = ROOT / "designs" / "thesis_base_case.yaml"
 
@@ -328,7 +330,8 @@ def test_sigint_stops_a_parallel_sweep_at_once_and_it_resumes(tmp_path):
     out = tmp_path / "out"
     run = subprocess.Popen([sys.executable, "-m", "mhdscram", "sweep", str(path), "-o", str(out),
                             "--jobs", "2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                           text=True, start_new_session=True, env=env)
+                           text=True, start_new_session=True, env=env,
+                           preexec_fn=default_sigint)
     journal = out / "points.jsonl"
     deadline = time.monotonic() + 300.0
     while time.monotonic() < deadline and run.poll() is None and not (
