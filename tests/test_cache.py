@@ -24,6 +24,8 @@ from mhdscram import numerics as nx
 from mhdscram.config import EngineConfig
 from mhdscram.engine import BASE_CASE, DESIGN, engine_function
 
+from conftest import default_sigint
+
 needs_compiler = pytest.mark.skipif(cache.compiler() is None, reason="no C compiler on PATH")
 
 
@@ -102,7 +104,7 @@ def test_ctrl_c_during_a_compile_leaves_nothing_behind(tmp_path):
     env.pop("MHDSCRAM_CACHE", None)
     run = subprocess.Popen([sys.executable, "-c", textwrap.dedent(INTERRUPTED)], env=env,
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                           start_new_session=True)
+                           start_new_session=True, preexec_fn=default_sigint)
     assert run.stdout.readline().strip() == "building"
     build = tmp_path / "cache" / "build"
     deadline = time.time() + 120
@@ -116,6 +118,23 @@ def test_ctrl_c_during_a_compile_leaves_nothing_behind(tmp_path):
     assert not list(build.iterdir())
     assert not list((tmp_path / "cache").glob("*.tmp"))
     assert not list((tmp_path / "cache").glob(f"*{cache.SUFFIX}"))
+
+
+def test_compile_files_go_when_an_hour_old(private_cache):
+    """Files a killed process left in build/ are removed at exit once an hour old
+    (docs/performance.md), younger ones (another process's compile) are kept."""
+    import time
+
+    build = private_cache / "build"
+    build.mkdir(parents=True)
+    now = time.time()
+    ages = {"jit_tmp_old.c": 3660.0, "jit_tmp_young.c": 3540.0,
+            "tmp_casadi_compiler_shell_old": 7200.0}
+    for name, age in ages.items():
+        (build / name).write_text("int x;\n")
+        os.utime(build / name, (now - age, now - age))
+    cache._remove_stale_build_files()
+    assert sorted(p.name for p in build.iterdir()) == ["jit_tmp_young.c"]
 
 
 def _tiny(scale: float) -> ca.Function:

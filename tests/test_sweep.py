@@ -12,6 +12,8 @@ from mhdscram.design.problem import ProblemError
 from mhdscram.cli import main
 from mhdscram.studies.sweep import Sweep, load_sweep, run_sweep, sweep_from_text
 
+from conftest import default_sigint
+
 ROOT = Path(__file__).resolve().parents[1]
 BASE_CASE = ROOT / "designs" / "thesis_base_case.yaml"
 
@@ -98,6 +100,15 @@ def test_interrupt_and_resume_gives_the_identical_csv(tmp_path):
     assert (tmp_path / "cut" / "points.json").read_text() == whole.json_path.read_text()
     again = run_sweep(s, tmp_path / "cut", progress=False)
     assert again.computed == 0
+
+
+def test_csv_cells_are_written_as_documented():
+    """docs/studies.md: floats at full precision (shortest round trip), booleans as
+    true/false, missing values empty."""
+    from mhdscram.studies.sweep import _csv_text
+
+    assert [_csv_text(v) for v in (True, False, None, 0.1 + 0.2, 3, "ok")] == \
+        ["true", "false", "", "0.30000000000000004", "3", "ok"]
 
 
 def test_a_journal_line_cut_short_is_ignored(tmp_path):
@@ -319,7 +330,8 @@ def test_sigint_stops_a_parallel_sweep_at_once_and_it_resumes(tmp_path):
     out = tmp_path / "out"
     run = subprocess.Popen([sys.executable, "-m", "mhdscram", "sweep", str(path), "-o", str(out),
                             "--jobs", "2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                           text=True, start_new_session=True, env=env)
+                           text=True, start_new_session=True, env=env,
+                           preexec_fn=default_sigint)
     journal = out / "points.jsonl"
     deadline = time.monotonic() + 300.0
     while time.monotonic() < deadline and run.poll() is None and not (
@@ -330,8 +342,8 @@ def test_sigint_stops_a_parallel_sweep_at_once_and_it_resumes(tmp_path):
     os.killpg(run.pid, signal.SIGINT)  # as Ctrl-C in a terminal: the whole group
     start = time.monotonic()
     _, err = run.communicate(timeout=30.0)
-    assert time.monotonic() - start < 15.0
-    assert run.returncode == 130 and "run the same command again to resume" in err
+    assert time.monotonic() - start < 15.0, err
+    assert run.returncode == 130 and "run the same command again to resume" in err, err
     assert "Traceback" not in err
 
     def group_alive():
@@ -345,7 +357,7 @@ def test_sigint_stops_a_parallel_sweep_at_once_and_it_resumes(tmp_path):
     while group_alive() and time.monotonic() < deadline:
         time.sleep(0.1)
     assert not group_alive()  # no worker left behind
-    assert len(journal.read_text().splitlines()) == 2
+    assert len(journal.read_text().splitlines()) == 2, journal.read_text()
     resumed = run_sweep(load_sweep(path), out, progress=False)
     assert (resumed.reused, resumed.computed) == (2, 4)
 

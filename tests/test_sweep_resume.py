@@ -1,9 +1,8 @@
 """What a sweep's resume and warm starts may reuse: never a point computed with another base,
-never a failed point's design as a start (docs/studies.md, mhdscram/studies/sweep.py)."""
+never a failed point's design as a start, never a point computed twice (docs/studies.md,
+mhdscram/studies/sweep.py)."""
 
 from types import SimpleNamespace
-
-import pytest
 
 import mhdscram as ms
 from mhdscram.design import core
@@ -87,3 +86,55 @@ def test_solve_sweep_warm_starts_only_from_a_successful_solve(monkeypatch):
     results = list(core.solve_sweep([problem] * 3))
     assert [r.success for r in results] == [True, False, True]
     assert [s["magnetic_field"] for s in seen] == [0.5, 1.1, 1.1]
+
+
+def test_a_warm_start_outside_the_next_problems_bounds_starts_on_its_bound(monkeypatch):
+    """A chain over a bound (``design_variables.magnetic_field.upper``) hands on a start
+    the next problem's box may not hold: that problem starts on its bound, not with a
+    ProblemError (which failed every later point of the chain)."""
+    seen = []
+
+    def fake_solve(problem, objective=None, constraints=(), *, config=None):
+        seen.append({v.name: v.initial for v in problem.design_variables})
+        return SimpleNamespace(success=True, design={"magnetic_field": 2.0, "load_factor": 1.2,
+                                                     "generator_angle_deg": 15.0})
+
+    monkeypatch.setattr(core, "solve", fake_solve)
+    problems = [ms.load_problem(BASE_CASE, [f"design_variables.magnetic_field.upper={b}",
+                                            "design_variables.load_factor.lower=1.5"])
+                for b in (2.5, 1.5)]
+    list(core.solve_sweep(problems, start={"magnetic_field": 2.4, "load_factor": 1.6}))
+    assert seen == [{"generator_angle_deg": 0.0, "magnetic_field": 2.4, "load_factor": 1.6},
+                    {"generator_angle_deg": 15.0, "magnetic_field": 1.5, "load_factor": 1.5}]
+
+
+def test_a_grids_warm_start_chains_run_along_its_last_parameter():
+    """docs/studies.md: in a grid the chains are the lines along the last parameter; in a
+    paired sweep, blocks of chunk_size."""
+    grid = Sweep("c", "optimise", BASE_CASE, {"fixed.conductivity": [80.0, 100.0, 120.0],
+                                              "constraints.max_temperature.upper": [3400.0,
+                                                                                    3500.0]})
+    assert grid.chains() == [[0, 1], [2, 3], [4, 5]]
+    assert grid.points()[:2] == [{"fixed.conductivity": 80.0,
+                                  "constraints.max_temperature.upper": 3400.0},
+                                 {"fixed.conductivity": 80.0,
+                                  "constraints.max_temperature.upper": 3500.0}]
+    paired = Sweep("c", "optimise", BASE_CASE, {"fixed.conductivity": [80.0, 90.0, 100.0,
+                                                                       110.0, 120.0]},
+                   combine="paired", chunk_size=2)
+    assert paired.chains() == [[0, 1], [2, 3], [4]]
+
+
+def test_a_rerun_computes_only_the_missing_points(tmp_path, monkeypatch):
+    """docs/studies.md: run the same sweep again and only the missing points are computed
+    (not computed again and dropped)."""
+    s = Sweep("missing", "evaluate", {"mach": 8}, {"magnetic_field": [0.25, 0.5, 1.0]})
+    run_sweep(s, tmp_path, progress=False)
+    journal = tmp_path / "points.jsonl"
+    journal.write_text("".join(journal.read_text().splitlines(keepends=True)[:2]))
+    computed = []
+    real = sweep_module._evaluate_row
+    monkeypatch.setattr(sweep_module, "_evaluate_row",
+                        lambda inputs: computed.append(inputs["magnetic_field"]) or real(inputs))
+    resumed = run_sweep(s, tmp_path, progress=False)
+    assert computed == [1.0] and (resumed.computed, resumed.reused) == (1, 2)
