@@ -89,8 +89,8 @@ def _evaluate_defaults() -> dict:
 
 
 MAX_POINTS = 100_000
-"""Most points a sweep may have (about 15 minutes of thesis-model evaluations on one core;
-a grid's size is counted from its parameters' lengths, before any point is formed)."""
+"""Most points a sweep may have (docs/studies.md, "Sizes, folders and interrupts"); a grid's
+size is counted from its parameters' lengths, before any point is formed."""
 SCHEDULER_TIMEOUT = 10.0
 """Seconds to wait for a Dask scheduler to answer before the sweep says it is unreachable."""
 
