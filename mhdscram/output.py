@@ -147,21 +147,32 @@ def claim(folder, command: str, name: str, force: bool = False) -> Path:
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     _lock(folder)
-    owner = _owner(folder)
-    if not force:
-        if owner is not None and owner != (command, name):
-            raise MhdscramError(f"{folder} holds the results of `{owner[0]}` for {owner[1]!r}, "
-                                f"not of `{command}` for {name!r}; choose another folder or "
-                                "pass --force to write there anyway")
-        found = [f for f, kind in RESULT_FILES.items()
-                 if kind != command and (folder / f).exists()]
-        if owner is None and found:
-            raise MhdscramError(f"{folder} holds the results of `{RESULT_FILES[found[0]]}` "
-                                f"({found[0]}), not of `{command}`; choose another folder or "
-                                "pass --force to write there anyway")
+    try:
+        owner = _refused(folder, command, name, force)
+    except MhdscramError:
+        _HELD.pop().close()  # a refused folder is not kept locked
+        raise
     if owner != (command, name):
         write_text(folder / MARKER, json_text({"command": command, "name": name}))
     return folder
+
+
+def _refused(folder: Path, command: str, name: str, force: bool):
+    """The folder's owner (command, name) or None; MhdscramError if it holds another
+    command's or problem's results and not ``force``."""
+    owner = _owner(folder)
+    if force:
+        return owner
+    if owner is not None and owner != (command, name):
+        raise MhdscramError(f"{folder} holds the results of `{owner[0]}` for {owner[1]!r}, "
+                            f"not of `{command}` for {name!r}; choose another folder or "
+                            "pass --force to write there anyway")
+    found = [f for f, kind in RESULT_FILES.items() if kind != command and (folder / f).exists()]
+    if owner is None and found:
+        raise MhdscramError(f"{folder} holds the results of `{RESULT_FILES[found[0]]}` "
+                            f"({found[0]}), not of `{command}`; choose another folder or "
+                            "pass --force to write there anyway")
+    return owner
 
 
 def release() -> None:
