@@ -19,20 +19,17 @@ the files it had before.
 from __future__ import annotations
 
 import argparse
-import contextlib
 import json
 import math
 import os
 import re
-import signal
 import sys
 import tempfile
-import threading
 import time
 from dataclasses import replace
 from pathlib import Path
 
-from . import __version__, output
+from . import __version__, interrupts, output
 from .analysis import MACH_RANGE, MODEL_SLOTS, evaluate, ignored_inputs, physics_options
 from .flow.atmosphere import flight_condition
 from .components.inlet import inlet
@@ -81,7 +78,7 @@ def output_folder(path, default, command: str | None = None, name: str | None = 
             pass
         if command is not None:
             output.claim(out, command, name, force)
-            _claimed(out)
+            interrupts.claimed(out)
     except OSError as error:
         raise MhdscramError(f"cannot write to the output folder {out}: "
                             f"{error.strerror or error}") from None
@@ -218,7 +215,7 @@ def cmd_evaluate(args) -> int:
     its Mach number(s)."""
     results = [evaluate(mach, **design, mhd=not args.no_mhd, choke_rule=not args.no_choke_rule,
                         config=config) for mach, design, config in _evaluations(args)]
-    _raise_if_interrupted()  # a compile the signal stopped: CasADi's stand-in answered
+    interrupts.raise_if_interrupted()  # a compile the signal stopped: a stand-in answered
     if args.json:
         data = [r.to_dict() for r in results]
         print(output.json_text(data[0] if len(data) == 1 else data))
@@ -375,7 +372,7 @@ def cmd_optimise(args) -> int:
     print(f"optimising {problem.name} at M {', '.join(f'{m:g}' for m in machs)} "
           f"({_build_note(problem.config(), len(machs))})...", flush=True)
     result = optimise_multipoint(problem) if several else optimise(problem)
-    _raise_if_interrupted()
+    interrupts.raise_if_interrupted()
     config = problem.config()
     written = write_result(result, out, config)
     print(design_summary(result, physics_options(config)))
@@ -463,7 +460,7 @@ def cmd_front(args) -> int:
     print(f"tracing the Isp / electric power front at M{args.mach:g} ({args.points} points; "
           "the first solve builds the derivatives, about 20 s)...", flush=True)
     result = trade_off_front(problem, args.points)
-    _raise_if_interrupted()
+    interrupts.raise_if_interrupted()
     result.write_csv(out / "front.csv")
     result.plot(out / "front.png")
     output.write_text(out / "front.json", output.json_text(result.to_dict()))
@@ -670,31 +667,6 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
-SIGNALS = {signal.SIGINT: "interrupted", signal.SIGTERM: "terminated"}
-GRACE = 1.0
-"""Seconds the command gets, after a signal, to stop by itself (a KeyboardInterrupt: the
-sweep stops its pool, a cache build its helper) before the supervisor ends it (it is then
-in C code that does not look at signals: a compile, an IPOPT iteration, a load)."""
-STOP_WAIT = 2.0
-"""Seconds the child processes get to end on SIGINT (a cache build removes its compile
-files) before they are killed."""
-_FOLDER: list = []
-"""The output folder this command claimed (what its interrupt line speaks of)."""
-
-
-class _Signal:
-    """The signal being handled: its number, whether its one line has been said and, in
-    the program, the real stderr kept for that line (:func:`_silence`) and the pipe to
-    the supervisor (:func:`_supervise`)."""
-
-    number = signal.SIGINT
-    received = threading.Event()
-    said = threading.Lock()
-    program = False
-    stderr: int | None = None
-    supervisor: int | None = None
-
-
 def _kept(out: Path) -> str:
     """What a sweep's folder keeps: its journal's finished points."""
     from .studies.sweep import JOURNAL, finished_points
@@ -708,7 +680,7 @@ def _kept(out: Path) -> str:
 
 def _interrupt_line(command: str, out: Path | None, number: int) -> str:
     """The one line a signal ends ``command`` with (its output folder ``out``)."""
-    word = SIGNALS[number]
+    word = interrupts.SIGNALS[number]
     if out is None:
         return f"mhdscram {command}: {word}"
     if command == "sweep":
@@ -719,196 +691,28 @@ def _interrupt_line(command: str, out: Path | None, number: int) -> str:
     return f"mhdscram {command}: {word}; nothing was written, {out} keeps its earlier files"
 
 
-SAID = b"said\0\n"
-"""What the command tells its supervisor once it has said its interrupt line."""
-
-
-def _claimed(out: Path) -> None:
-    """Remember the claimed folder (and tell the supervisor, which cleans it if it must)."""
-    _FOLDER[:] = [out]
-    if _Signal.supervisor is not None:
-        with contextlib.suppress(OSError):
-            os.write(_Signal.supervisor, f"{out.resolve()}\n".encode())
-
-
-def _silence() -> None:
-    """In the program, after a signal: whatever else reaches stderr (CasADi's report of the
-    compile the signal stopped, the warnings that follow) goes to /dev/null; the one line
-    goes to the real stderr."""
-    if not _Signal.program or _Signal.stderr is not None:
-        return
-    _Signal.stderr = os.dup(2)
-    null = os.open(os.devnull, os.O_WRONLY)
-    os.dup2(null, 2)
-    os.close(null)
-
-
-def _say_interrupted(command: str) -> None:
-    """Print the interrupt's one line, unless it was printed already."""
-    if not _Signal.said.acquire(blocking=False):
-        return
-    line = _interrupt_line(command, _FOLDER[0] if _FOLDER else None, _Signal.number) + "\n"
-    if _Signal.stderr is None:
-        print(line, end="", file=sys.stderr, flush=True)
-    else:
-        os.write(_Signal.stderr, line.encode())
-    if _Signal.supervisor is not None:  # the supervisor need not say it again
-        with contextlib.suppress(OSError):
-            os.write(_Signal.supervisor, SAID)
-
-
-def _on_signal(number, frame):
-    """SIGINT or SIGTERM in the command: no file is renamed into place any more (a result
-    IPOPT returns after the interrupt, as NonIpopt_Exception_Thrown or an infeasible
-    point, is not written), and KeyboardInterrupt is raised (once)."""
-    if _Signal.received.is_set():
-        return
-    _Signal.number = number
-    _Signal.received.set()
-    output.INTERRUPTED.set()
-    _silence()
-    raise KeyboardInterrupt
-
-
-def _raise_if_interrupted() -> None:
-    """A solve or a build that returned after a signal is the interrupt, whatever it
-    returned (CasADi turns a KeyboardInterrupt raised in an IPOPT callback into a status,
-    and a compile a Ctrl-C stopped into a slower stand-in)."""
-    if _Signal.received.is_set():
-        raise KeyboardInterrupt
-
-
-def _descendants(pid: int) -> list:
-    """Every process below ``pid`` (Linux /proc; elsewhere the multiprocessing children)."""
-    found = []
-    try:
-        for task in Path(f"/proc/{pid}/task").iterdir():
-            for child in (task / "children").read_text().split():
-                found += [int(child)] + _descendants(int(child))
-    except OSError:
-        import multiprocessing
-
-        found = [c.pid for c in multiprocessing.active_children()] if pid == os.getpid() else []
-    return found
-
-
-def _alive(pid: int) -> bool:
-    try:
-        state = Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()[0]
-        return state not in ("Z", "X")
-    except (OSError, IndexError):
-        return False
-
-
-def _tracker(pid: int) -> bool:
-    """Whether ``pid`` is multiprocessing's resource tracker (it ends by itself, cleaning
-    up, when its parent has ended)."""
-    try:
-        return b"resource_tracker" in Path(f"/proc/{pid}/cmdline").read_bytes()
-    except OSError:
-        return False
-
-
-def _stop(pids: list) -> None:
-    """Interrupt the processes ``pids``, then kill those still running after STOP_WAIT."""
-    for pid in pids:
-        with contextlib.suppress(OSError):
-            os.kill(pid, signal.SIGINT)
-    deadline = time.monotonic() + STOP_WAIT
-    while time.monotonic() < deadline:
-        for pid in pids:
-            with contextlib.suppress(OSError):  # not a direct child: its parent reaps it
-                os.waitpid(pid, os.WNOHANG)
-        if not any(_alive(pid) for pid in pids):
-            return
-        time.sleep(0.02)
-    for pid in pids:
-        with contextlib.suppress(OSError):
-            os.kill(pid, signal.SIGKILL)
-
-
-def _stop_children() -> None:
-    """Stop every descendant process (but the resource tracker)."""
-    _stop([pid for pid in _descendants(os.getpid()) if not _tracker(pid)])
-
-
-def _supervise(command: str) -> int | None:
-    """Run the command in a forked child and supervise it: returns None in the child, the
-    exit code in the parent. A signal reaches the child (forwarded once, as SIGINT); if it
-    has not ended :data:`GRACE` seconds later (it is in C code, where a Python signal
-    handler does not run and ``system()`` ignores SIGINT), the parent freezes the child
-    (SIGSTOP: it prints nothing more), stops every process below it (:func:`_stop`: a
-    cache build's helper cleans up on SIGINT), kills it, removes its temporary files from
-    the folder it claimed, says the one line and exits with 128 + the signal's number."""
-    read, write = os.pipe()
-    child = os.fork()
-    if child == 0:
-        os.close(read)
-        _Signal.supervisor = write
-        return None
-    os.close(write)
-    received: list = []
-    for number in SIGNALS:
-        signal.signal(number, lambda number, frame: received.append(number))
-    deadline = None
-    while True:
-        done, status = os.waitpid(child, os.WNOHANG)
-        if done:
-            return os.waitstatus_to_exitcode(status) % 256
-        if received and deadline is None:
-            deadline = time.monotonic() + GRACE
-            with contextlib.suppress(OSError):
-                os.kill(child, signal.SIGINT)
-        if deadline is not None and time.monotonic() > deadline:
-            break
-        time.sleep(0.02)
-    with contextlib.suppress(OSError):  # frozen: it prints nothing of what follows
-        os.kill(child, signal.SIGSTOP)
-    _stop([pid for pid in _descendants(child) if not _tracker(pid)])
-    with contextlib.suppress(OSError):
-        os.kill(child, signal.SIGKILL)
-        os.waitpid(child, 0)
-    os.set_blocking(read, False)
-    try:
-        told = os.read(read, 1 << 16).decode().splitlines()
-    except OSError:
-        told = []
-    folders = [line for line in told if line != SAID.decode().strip()]
-    for folder in folders:
-        for spare in Path(folder).glob(f".*.{child}.tmp"):
-            spare.unlink(missing_ok=True)
-    out = Path(folders[-1]) if folders else None
-    if len(folders) == len(told):
-        print(_interrupt_line(command, out, received[0]), file=sys.stderr, flush=True)
-    return 128 + received[0]
-
-
 def main(argv=None) -> int:
     """Run the command line; returns the process exit code. Called without ``argv`` (as
-    the program) it runs the command in a supervised child (:func:`_supervise`); with
-    ``argv``, SIGINT raises KeyboardInterrupt while it runs (:func:`_on_signal`)."""
+    the program) it runs the command in a supervised child
+    (:func:`mhdscram.interrupts.supervise`); with ``argv``, SIGINT raises KeyboardInterrupt
+    while it runs (:func:`mhdscram.interrupts.on_signal`)."""
     from .design.problem import ProblemError
 
     parser = _parser()
     args, extra = parser.parse_known_args(argv)
     if extra:
         getattr(args, "parser", parser).error(f"unrecognized arguments: {' '.join(extra)}")
-    previous = None
-    _Signal.received.clear()
-    output.INTERRUPTED.clear()
-    if threading.current_thread() is threading.main_thread():
-        if argv is None and hasattr(os, "fork"):
-            code = _supervise(args.command)
-            if code is not None:
-                return code
-            _Signal.program = True
-            for number in SIGNALS:
-                signal.signal(number, _on_signal)
-        else:
-            previous = signal.signal(signal.SIGINT, _on_signal)
+    program = argv is None
+
+    def line(out, number):
+        return _interrupt_line(args.command, out, number)
+
+    code = interrupts.start(program, line)
+    if code is not None:  # the supervisor: the command ran in its child
+        return code
     try:
         code = args.run(args)
-        _raise_if_interrupted()
+        interrupts.raise_if_interrupted()
         sys.stdout.flush()
         return code
     except ProblemError as error:  # one line per problem, each starting file:line:
@@ -918,23 +722,13 @@ def main(argv=None) -> int:
         print(f"mhdscram {args.command}: error: {error}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
-        _say_interrupted(args.command)
-        if argv is None:  # the program: no child process outlives it
-            _stop_children()
-        return 128 + _Signal.number
+        return interrupts.interrupted(line, program)
     except BrokenPipeError:  # the reader (| head) has gone: no traceback, no more output
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 141
     finally:
-        _FOLDER.clear()
         output.release()
-        if previous is not None:
-            signal.signal(signal.SIGINT, previous)
-        if argv is not None:  # the next call in this process starts afresh
-            _Signal.received.clear()
-            output.INTERRUPTED.clear()
-            with contextlib.suppress(RuntimeError):
-                _Signal.said.release()
+        interrupts.finish(program)
 
 
 if __name__ == "__main__":  # pragma: no cover

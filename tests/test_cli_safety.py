@@ -85,14 +85,14 @@ def test_ctrl_c_in_a_solve_is_exit_130_one_line_and_keeps_the_earlier_files(tmp_
                                         f"{out} keeps its earlier files"]
     assert (out / "result.json").read_text() == '{"earlier": true}'
     assert {p.name for p in out.iterdir()} == {output.LOCK, output.MARKER, "result.json"}
-    assert _gone(int(helper))  # killed after cli.STOP_WAIT, not orphaned
+    assert _gone(int(helper))  # killed after interrupts.STOP_WAIT, not orphaned
 
 
 @pytest.mark.skipif(not pathlib.Path("/proc/self/task").is_dir(), reason="Linux /proc")
 def test_ctrl_c_in_a_c_compile_is_exit_130_one_line_and_no_compiler_left(tmp_path):
     """system() ignores SIGINT while the compiler runs: the supervisor ends it anyway."""
     from mhdscram import cache
-    from mhdscram.cli import _descendants
+    from mhdscram.interrupts import descendants as _descendants
 
     if cache.compiler() is None:
         pytest.skip("no C compiler on PATH")
