@@ -707,10 +707,10 @@ def main(argv=None) -> int:
     def line(out, number):
         return _interrupt_line(args.command, out, number)
 
-    code = interrupts.start(program, line)
-    if code is not None:  # the supervisor: the command ran in its child
-        return code
     try:
+        code = interrupts.start(program, line)
+        if code is not None:  # the supervisor: the command ran in its child
+            return code
         code = args.run(args)
         interrupts.raise_if_interrupted()
         sys.stdout.flush()

@@ -121,6 +121,13 @@ def exit_code() -> int:
     return 128 + _Signal.number
 
 
+def _exit_code(status: int) -> int:
+    """A child's exit code from its wait status; ended by signal N: 128 + N, as a shell
+    says it."""
+    code = os.waitstatus_to_exitcode(status)
+    return code if code >= 0 else 128 - code
+
+
 def descendants(pid: int) -> list:
     """Every process below ``pid`` (Linux /proc; elsewhere the multiprocessing children)."""
     found = []
@@ -141,7 +148,13 @@ def _alive(pid: int) -> bool:
         state = Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()[0]
         return state not in ("Z", "X")
     except (OSError, IndexError):
+        if Path("/proc/self").is_dir():
+            return False
+    try:  # no /proc (macOS): a zombie counts as running until STOP_WAIT
+        os.kill(pid, 0)
+    except OSError:
         return False
+    return True
 
 
 def _tracker(pid: int) -> bool:
@@ -178,13 +191,17 @@ def stop_below(pid: int) -> None:
 
 def supervise(line) -> int | None:
     """Run the command in a forked child and supervise it: returns None in the child, the
-    exit code in the parent. A signal reaches the child (forwarded once, as SIGINT); if it
+    exit code in the parent. A signal reaches the child (forwarded once, the same signal); if it
     has not ended :data:`GRACE` seconds later (it is in C code, where a Python signal
     handler does not run and ``system()`` ignores SIGINT), the parent freezes the child
     (SIGSTOP: it prints nothing more), stops every process below it (:func:`stop`: a
     cache build's helper cleans up on SIGINT), kills it, removes its temporary files from
     the folder it claimed, says the one line ``line(folder, number)`` unless the child
-    said it, and exits with 128 + the signal's number."""
+    said it, and exits with 128 + the signal's number. The caller blocks :data:`SIGNALS`
+    before (:func:`start`), and each side unblocks them once its handlers are set: a
+    signal that comes meanwhile waits for them."""
+    for stream in (sys.stdout, sys.stderr):  # nothing buffered is written twice
+        stream.flush()
     read, write = os.pipe()
     child = os.fork()
     if child == 0:
@@ -195,15 +212,16 @@ def supervise(line) -> int | None:
     received: list = []
     for number in SIGNALS:
         signal.signal(number, lambda number, frame: received.append(number))
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, SIGNALS)
     deadline = None
     while True:
         done, status = os.waitpid(child, os.WNOHANG)
         if done:
-            return os.waitstatus_to_exitcode(status) % 256
+            return _exit_code(status)
         if received and deadline is None:
             deadline = time.monotonic() + GRACE
             with contextlib.suppress(OSError):
-                os.kill(child, signal.SIGINT)
+                os.kill(child, received[0])
         if deadline is not None and time.monotonic() > deadline:
             break
         time.sleep(0.02)
@@ -232,19 +250,23 @@ def start(program: bool, line):
     """Take the signals for one command: as the program (``program``, with ``fork``) run
     it in a supervised child (:func:`supervise`: returns the exit code in the parent),
     else raise KeyboardInterrupt on SIGINT while it runs. Returns None where the command
-    is to run. Off the main thread signals are left alone."""
+    is to run; a signal that came before the handler was set raises KeyboardInterrupt
+    here (call it inside the command's ``try``). Off the main thread signals are left
+    alone."""
     _Signal.received.clear()
     output.INTERRUPTED.clear()
     _Signal.previous = None
     if threading.current_thread() is not threading.main_thread():
         return None
     if program and hasattr(os, "fork"):
+        signal.pthread_sigmask(signal.SIG_BLOCK, SIGNALS)
         code = supervise(line)
         if code is not None:
             return code
         _Signal.program = True
         for number in SIGNALS:
             signal.signal(number, on_signal)
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, SIGNALS)  # one that came is raised here
     else:
         _Signal.previous = signal.signal(signal.SIGINT, on_signal)
     return None

@@ -88,6 +88,56 @@ def test_ctrl_c_in_a_solve_is_exit_130_one_line_and_keeps_the_earlier_files(tmp_
     assert _gone(int(helper))  # killed after interrupts.STOP_WAIT, not orphaned
 
 
+def test_sigterm_in_a_solve_is_exit_143_and_says_terminated(tmp_path):
+    out = tmp_path / "out"
+    process = _program(BLOCKED_SOLVE, "optimise", "-o", str(out))
+    assert process.stdout.readline().startswith("optimising")
+    assert process.stdout.readline().startswith("SOLVING")
+    process.send_signal(signal.SIGTERM)
+    _, err = process.communicate(timeout=30)
+    assert process.returncode == 143
+    assert err.strip().splitlines() == [f"mhdscram optimise: terminated; nothing was written, "
+                                        f"{out} keeps its earlier files"]
+
+
+SIGNAL_BEFORE_HANDLER = """
+    import os, signal, sys
+    from mhdscram import interrupts
+    from mhdscram.cli import main
+
+    supervise = interrupts.supervise
+
+    def early(line):  # the signal comes in the child before its handler is set
+        code = supervise(line)
+        if code is None:
+            os.kill(os.getpid(), signal.SIGINT)
+        return code
+
+    interrupts.supervise = early
+    sys.exit(main())
+"""
+
+KILLED_CHILD = """
+    import os, signal, sys
+    import mhdscram.design.optimisation as optimisation
+    from mhdscram.cli import main
+
+    optimisation.optimise = lambda *a, **k: os.kill(os.getpid(), signal.SIGKILL)
+    sys.exit(main())
+"""
+
+
+def test_a_signal_before_the_handler_and_a_killed_command_have_a_shells_exit_code(tmp_path):
+    process = _program(SIGNAL_BEFORE_HANDLER, "check", str(ROOT / "designs" /
+                                                           "thesis_base_case.yaml"))
+    out, err = process.communicate(timeout=60)
+    assert process.returncode == 130 and out == ""
+    assert err.strip().splitlines() == ["mhdscram check: interrupted"]
+    process = _program(KILLED_CHILD, "optimise", "-o", str(tmp_path / "out"))
+    _, err = process.communicate(timeout=60)
+    assert process.returncode == 128 + signal.SIGKILL, err  # 137, as a shell says it
+
+
 @pytest.mark.skipif(not pathlib.Path("/proc/self/task").is_dir(), reason="Linux /proc")
 def test_ctrl_c_in_a_c_compile_is_exit_130_one_line_and_no_compiler_left(tmp_path):
     """system() ignores SIGINT while the compiler runs: the supervisor ends it anyway."""
