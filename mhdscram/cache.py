@@ -145,7 +145,8 @@ def jit_options() -> dict:
             "der_options": {"jit_options": {**jit, "flags": list(DERIVATIVE_FLAGS)}}}
 
 
-NOT_MODEL = ("studies", "cli.py", "plots.py", "report.py", "__main__.py")
+NOT_MODEL = ("studies", "cli.py", "plots.py", "report.py", "__main__.py", "output.py",
+             "interrupts.py")
 """Parts of the package that build no CasADi function (left out of the fingerprint)."""
 
 
