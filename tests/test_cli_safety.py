@@ -280,6 +280,28 @@ def test_result_json_is_standard_with_a_status_and_csv_has_no_negative_zero(tmp_
     assert output.csv_number(-0.0) == "0.0" and output.csv_number(np.nan) == ""
 
 
+def test_a_sweeps_journal_and_files_are_standard_json(tmp_path, capsys, monkeypatch):
+    from mhdscram.studies import sweep as sweep_module
+
+    evaluate_row = sweep_module._evaluate_row
+
+    def with_nan(inputs):  # a point whose figures are not numbers
+        return {**evaluate_row(inputs), "total_isp": math.nan, "thrust": -math.inf}
+
+    monkeypatch.setattr(sweep_module, "_evaluate_row", with_nan)
+    assert main(["sweep", str(_tiny_sweep(tmp_path)), "-o", str(tmp_path / "out")]) == 0
+
+    def refuse(constant):
+        raise ValueError(f"not JSON: {constant}")
+
+    journal, = (tmp_path / "out" / "points.jsonl").read_text().splitlines()
+    row = json.loads(journal, parse_constant=refuse)["row"]
+    assert row["total_isp"] is None and row["thrust"] is None
+    point, = json.loads((tmp_path / "out" / "points.json").read_text(),
+                        parse_constant=refuse)["points"]
+    assert point["total_isp"] is None
+
+
 # --- item 4: runaway inputs and check = optimise's rules ---------------------------------
 
 def _check(tmp_path, capsys, text, name="p.yaml"):

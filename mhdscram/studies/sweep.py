@@ -753,7 +753,7 @@ def run_sweep(sweep: Sweep, output_dir, *, jobs: int = 1, scheduler=None, progre
         nonlocal computed
         key = keys[index]
         if key not in finished:
-            handle.write(json.dumps({"key": key, "row": row}) + "\n")
+            handle.write(json_text({"key": key, "row": row}, indent=None) + "\n")
             handle.flush()
             finished[key] = row
             computed += 1
