@@ -189,6 +189,20 @@ def stop_below(pid: int) -> None:
     stop([p for p in descendants(pid) if not _tracker(p)])
 
 
+def _end_with(parent: int) -> None:
+    """In the supervised child (Linux): be sent SIGTERM when the supervisor ends, even by
+    SIGKILL (``prctl(PR_SET_PDEATHSIG)``), so that a ``kill -9`` of the program's process
+    does not leave its command running on, holding the folder's lock."""
+    if not sys.platform.startswith("linux"):
+        return
+    with contextlib.suppress(OSError, AttributeError):
+        import ctypes
+
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)  # 1: PR_SET_PDEATHSIG
+    if os.getppid() != parent:  # it ended before the request was made
+        os.kill(os.getpid(), signal.SIGTERM)
+
+
 def supervise(line) -> int | None:
     """Run the command in a forked child and supervise it: returns None in the child, the
     exit code in the parent. A signal reaches the child (forwarded once, the same signal); if it
@@ -203,10 +217,12 @@ def supervise(line) -> int | None:
     for stream in (sys.stdout, sys.stderr):  # nothing buffered is written twice
         stream.flush()
     read, write = os.pipe()
+    parent = os.getpid()
     child = os.fork()
     if child == 0:
         os.close(read)
         _Signal.supervisor = write
+        _end_with(parent)
         return None
     os.close(write)
     received: list = []

@@ -100,6 +100,23 @@ def test_sigterm_in_a_solve_is_exit_143_and_says_terminated(tmp_path):
                                         f"{out} keeps its earlier files"]
 
 
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="PR_SET_PDEATHSIG")
+def test_a_killed_program_leaves_no_command_running(tmp_path):
+    """kill -9 of the program's process (the supervisor) ends its command too."""
+    from mhdscram.interrupts import descendants
+
+    process = _program(BLOCKED_SOLVE, "optimise", "-o", str(tmp_path / "out"))
+    assert process.stdout.readline().startswith("optimising")
+    assert process.stdout.readline().startswith("SOLVING")
+    below = descendants(process.pid)
+    process.kill()
+    process.wait(timeout=10)
+    deadline = time.monotonic() + 10
+    while not all(_gone(pid) for pid in below):
+        assert time.monotonic() < deadline, [p for p in below if not _gone(p)]
+        time.sleep(0.05)
+
+
 SIGNAL_BEFORE_HANDLER = """
     import os, signal, sys
     from mhdscram import interrupts
