@@ -140,10 +140,44 @@ def _lock(folder: Path) -> None:
     _HELD.append(handle)
 
 
+def _forget_locks() -> None:
+    """In a forked child (a figures pool's worker): close its copies of the lock files.
+    The lock stays the parent's (``flock`` ends with the last descriptor), and a worker
+    left running after its parent is killed does not keep the folder locked."""
+    while _HELD:
+        with contextlib.suppress(OSError):
+            _HELD.pop().close()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_forget_locks)
+
+
+def _running(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:  # another user's process
+        return True
+    return True
+
+
+def _remove_spares(folder: Path) -> None:
+    """Remove the temporary files (:func:`temporary`) of writers that have ended (a
+    ``kill -9``, a power cut) from the folder this process has just locked."""
+    for spare in folder.glob(".*.tmp"):
+        pid = spare.name.rsplit(".", 2)[-2]
+        if pid.isdigit() and int(pid) != os.getpid() and not _running(int(pid)):
+            with contextlib.suppress(OSError):
+                spare.unlink()
+
+
 def claim(folder, command: str, name: str, force: bool = False) -> Path:
     """Lock ``folder`` (made if need be) for this process and mark it as holding the
     results of ``command`` for ``name``; refuse (MhdscramError) a folder holding another
-    command's or another problem's results unless ``force``."""
+    command's or another problem's results unless ``force``. The temporary files of
+    writers that ended without cleaning up are removed."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     _lock(folder)
@@ -152,6 +186,7 @@ def claim(folder, command: str, name: str, force: bool = False) -> Path:
     except MhdscramError:
         _HELD.pop().close()  # a refused folder is not kept locked
         raise
+    _remove_spares(folder)
     if owner != (command, name):
         write_text(folder / MARKER, json_text({"command": command, "name": name}))
     return folder

@@ -280,6 +280,33 @@ def test_a_second_writer_to_one_folder_is_refused(tmp_path):
         f"{out / output.LOCK}); wait for it or choose another folder"]
 
 
+@pytest.mark.skipif(not hasattr(os, "fork"), reason="fork")
+def test_a_forked_worker_does_not_keep_the_lock_and_dead_writers_spares_go(tmp_path):
+    out = tmp_path / "out"
+    output.claim(out, "figures", "thesis-figures")
+    read, write = os.pipe()
+    worker = os.fork()  # a figures pool's worker, left running
+    if worker == 0:
+        os.write(write, b"started")
+        time.sleep(5)
+        os._exit(0)
+    try:
+        assert os.read(read, 7) == b"started"
+        output.release()
+        dead = out / ".result.json.999999999.tmp"  # a writer killed with -9
+        mine = out / f".result.json.{os.getpid()}.tmp"
+        dead.write_text("half")
+        mine.write_text("being written")
+        output.claim(out, "figures", "thesis-figures")  # not refused: the lock is free
+        assert not dead.exists() and mine.exists()
+    finally:
+        output.release()
+        os.kill(worker, signal.SIGKILL)
+        os.waitpid(worker, 0)
+        os.close(read)
+        os.close(write)
+
+
 def test_result_json_is_standard_with_a_status_and_csv_has_no_negative_zero(tmp_path):
     written = write_result(_fake_result(objective=math.nan), tmp_path)
     text = (tmp_path / "result.json").read_text()
