@@ -24,7 +24,8 @@ from .gas.thermo import Mixture, PerfectGas, ThermoOptions, air
 from .numerics import clear_caches
 
 __all__ = [
-    "Bound", "Constraint", "DesignResult", "DesignVariable", "OptimisationResult", "Problem", "ProblemError",
+    "Bound", "Constraint", "DesignResult", "DesignVariable", "OptimisationResult", "Problem",
+    "ProblemError",
     "load_problem", "optimise", "Sweep", "SweepResult", "load_sweep", "run_sweep",
     "FrontResult", "MultiPointProblem", "MultiPointResult", "load_multipoint",
     "optimise_multipoint", "trade_off_front",

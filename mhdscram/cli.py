@@ -590,8 +590,9 @@ def _parser() -> argparse.ArgumentParser:
                    help="h = Cp(T) T as in the thesis (the default) or h = integral Cp dT")
     for slot, models in MODEL_SLOTS.items():
         p.add_argument("--" + _dashed(slot), type=_dashed, choices=[_dashed(m) for m in models],
-                       help=f"the {slot.removesuffix('_model').replace('_', ' ')} model (default: the file's, else "
-                            f"{_dashed(next(iter(models)))}, the thesis')")
+                       help=f"the {slot.removesuffix('_model').replace('_', ' ')} model "
+                            f"(default: the file's, else {_dashed(next(iter(models)))}, the "
+                            "thesis')")
     p.add_argument("--seed", choices=SEEDS, help="seed element of the seeded plasma (default: "
                                                  "the file's, else K)")
     p.add_argument("--json", action="store_true", help="print JSON instead of tables")

@@ -127,7 +127,7 @@ class EngineConfig:
     def __post_init__(self):
         if self.seed not in SEEDS:
             raise OptionError("seed", f"seed must be one of {', '.join(map(repr, SEEDS))}, "
-                             f"not {self.seed!r}")
+                                      f"not {self.seed!r}")
         if self.hall_parameter_per_tesla is not None:
             object.__setattr__(self, "conductivity_model", _constant_with_mobility(
                 self.conductivity_model, self.hall_parameter_per_tesla))
@@ -139,14 +139,16 @@ class EngineConfig:
             if isinstance(getattr(self, name), str):
                 object.__setattr__(self, name, _model(name, getattr(self, name), models))
         if self.enthalpy not in ("thesis", "thermally_perfect"):
-            raise OptionError(
-                "enthalpy", f"enthalpy must be 'thesis' or 'thermally_perfect', not {self.enthalpy!r}")
+            raise OptionError("enthalpy", "enthalpy must be 'thesis' or 'thermally_perfect', "
+                                          f"not {self.enthalpy!r}")
         if self.formulation not in ("exact", "smooth"):
-            raise OptionError("formulation", f"formulation must be 'exact' or 'smooth', not {self.formulation!r}")
+            raise OptionError("formulation", "formulation must be 'exact' or 'smooth', "
+                                             f"not {self.formulation!r}")
         if self.chemistry.equilibrium and self.enthalpy != "thermally_perfect":
-            raise OptionError("enthalpy", "chemistry='equilibrium' needs enthalpy='thermally_perfect': its "
-                             "energy equation carries the heats of formation (h = integral of "
-                             "Cp dT plus h_f), which the thesis' h = Cp T cannot represent")
+            raise OptionError("enthalpy", "chemistry='equilibrium' needs "
+                              "enthalpy='thermally_perfect': its energy equation carries the "
+                              "heats of formation (h = integral of Cp dT plus h_f), which the "
+                              "thesis' h = Cp T cannot represent")
         for f in fields(self):
             value = getattr(self, f.name)
             if f.name.endswith("_steps") and not (isinstance(value, int) and value >= 4):
@@ -156,14 +158,16 @@ class EngineConfig:
             if not getattr(self, name) > 0:
                 raise OptionError(name, f"{name} must be positive, got {getattr(self, name)}")
         if self.choked_margin is not None and not self.choked_margin > 0:
-            raise OptionError("choked_margin", f"choked_margin must be positive or None, got {self.choked_margin!r}")
+            raise OptionError("choked_margin", "choked_margin must be positive or None, "
+                                               f"got {self.choked_margin!r}")
         if not self.magnet_volume_factor >= 1.0:
-            raise OptionError("magnet_volume_factor", f"magnet_volume_factor must be at least 1, got "
-                             f"{self.magnet_volume_factor!r}")
+            raise OptionError("magnet_volume_factor", "magnet_volume_factor must be at least 1, "
+                                                      f"got {self.magnet_volume_factor!r}")
         if self.magnet_specific_stored_energy is not None and \
                 not self.magnet_specific_stored_energy > 0:
-            raise OptionError("magnet_specific_stored_energy", "magnet_specific_stored_energy must be positive [J/kg], got "
-                             f"{self.magnet_specific_stored_energy!r}")
+            raise OptionError("magnet_specific_stored_energy",
+                              "magnet_specific_stored_energy must be positive [J/kg], got "
+                              f"{self.magnet_specific_stored_energy!r}")
 
     @property
     def sonic_guard(self) -> SonicFloor | None:
@@ -192,13 +196,15 @@ def _constant_with_mobility(model, mobility) -> ConstantConductivity:
     except ValueError as error:
         raise OptionError("hall_parameter_per_tesla", str(error)) from None
     if model not in ("constant", ConstantConductivity(), constant):
-        raise OptionError("hall_parameter_per_tesla", "hall_parameter_per_tesla sets beta = mu_e B of conductivity_model "
-                         f"'constant' only, not of {model!r} (the seeded plasma computes beta)")
+        raise OptionError("hall_parameter_per_tesla",
+                          "hall_parameter_per_tesla sets beta = mu_e B of conductivity_model "
+                          f"'constant' only, not of {model!r} (the seeded plasma computes beta)")
     return constant
 
 
 def _model(name, value, models):
     """The default model object of the ``models`` entry ``value`` of field ``name``."""
     if value not in models:
-        raise OptionError(name, f"{name} must be one of {', '.join(map(repr, models))}, not {value!r}")
+        raise OptionError(name, f"{name} must be one of {', '.join(map(repr, models))}, "
+                                f"not {value!r}")
     return models[value]()
