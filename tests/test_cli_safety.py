@@ -119,18 +119,17 @@ def test_a_killed_program_leaves_no_command_running(tmp_path):
 
 SIGNAL_BEFORE_HANDLER = """
     import os, signal, sys
-    from mhdscram import interrupts
     from mhdscram.cli import main
 
-    supervise = interrupts.supervise
+    fork = os.fork
 
-    def early(line):  # the signal comes in the child before its handler is set
-        code = supervise(line)
-        if code is None:
-            os.kill(os.getpid(), signal.SIGINT)
-        return code
+    def early():  # the signal comes in the child before its handler is set
+        pid = fork()
+        if pid == 0:
+            os.kill(os.getpid(), signal.SIGTERM)
+        return pid
 
-    interrupts.supervise = early
+    os.fork = early
     sys.exit(main())
 """
 
@@ -148,8 +147,8 @@ def test_a_signal_before_the_handler_and_a_killed_command_have_a_shells_exit_cod
     process = _program(SIGNAL_BEFORE_HANDLER, "check", str(ROOT / "designs" /
                                                            "thesis_base_case.yaml"))
     out, err = process.communicate(timeout=60)
-    assert process.returncode == 130 and out == ""
-    assert err.strip().splitlines() == ["mhdscram check: interrupted"]
+    assert process.returncode == 143 and out == ""
+    assert err.strip().splitlines() == ["mhdscram check: terminated"]
     process = _program(KILLED_CHILD, "optimise", "-o", str(tmp_path / "out"))
     _, err = process.communicate(timeout=60)
     assert process.returncode == 128 + signal.SIGKILL, err  # 137, as a shell says it
@@ -305,6 +304,18 @@ def test_a_forked_worker_does_not_keep_the_lock_and_dead_writers_spares_go(tmp_p
         os.waitpid(worker, 0)
         os.close(read)
         os.close(write)
+
+
+def test_nothing_is_renamed_into_place_once_interrupted(tmp_path):
+    path = tmp_path / "result.json"
+    path.write_text("earlier")
+    output.INTERRUPTED.set()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            output.write_text(path, "half of a later result")
+    finally:
+        output.INTERRUPTED.clear()
+    assert path.read_text() == "earlier" and list(tmp_path.iterdir()) == [path]
 
 
 def test_result_json_is_standard_with_a_status_and_csv_has_no_negative_zero(tmp_path):
