@@ -427,7 +427,8 @@ def test_huge_sweeps_are_refused_at_once_without_forming_their_points(tmp_path, 
         assert len(err) == 1 and said in err[0] and err[0].startswith(f"{sweep}:")
 
 
-def test_sweep_names_that_are_paths_are_refused(tmp_path, capsys):
+def test_sweep_names_that_are_paths_are_refused(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # were it let through, results/.. is tmp_path, not the repo
     sweep = tmp_path / "s.yaml"
     sweep.write_text("schema_version: 1\nname: ..\nmode: evaluate\nbase: {mach: 10}\n"
                      "parameters:\n  magnetic_field: [0.5]\n")
