@@ -32,7 +32,8 @@ from .errors import MhdscramError
 MARKER = ".mhdscram.json"
 """The marker file of a claimed folder: ``{"command": ..., "name": ...}``."""
 LOCK = ".mhdscram.lock"
-"""The lock file a writing command holds (``fcntl.flock``, exclusive)."""
+"""The lock file a writing command holds (``fcntl.flock``, exclusive; Windows:
+``msvcrt.locking``)."""
 RESULT_FILES = {"result.json": "optimise", "points.jsonl": "sweep", "points.json": "sweep",
                 "front.json": "front", "fig5_01.png": "figures", "tables.json": "figures"}
 """Files that say, in a folder without a marker (written by the library, or by an earlier
@@ -125,14 +126,26 @@ def _owner(folder: Path):
         return None
 
 
+def _take(handle) -> None:
+    """Lock the open file ``handle`` exclusively, at once or OSError: ``fcntl.flock``, or
+    where there is no fcntl (Windows) ``msvcrt.locking`` of its first byte."""
+    try:
+        import fcntl
+    except ImportError:
+        import msvcrt
+
+        handle.seek(0)
+        msvcrt.locking(handle.fileno(), msvcrt.LK_NBLCK, 1)
+        return
+    fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+
+
 def _lock(folder: Path) -> None:
     """Take the folder's writer lock for the rest of this process (MhdscramError if another
     process holds it)."""
-    import fcntl
-
     handle = open(folder / LOCK, "a+")  # noqa: SIM115 (held until the process ends)
     try:
-        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        _take(handle)
     except OSError:
         handle.close()
         raise MhdscramError(f"another mhdscram run is writing to {folder} (it holds "

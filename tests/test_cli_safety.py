@@ -318,6 +318,28 @@ def test_nothing_is_renamed_into_place_once_interrupted(tmp_path):
     assert path.read_text() == "earlier" and list(tmp_path.iterdir()) == [path]
 
 
+def test_without_fcntl_the_lock_is_msvcrts(tmp_path, monkeypatch):
+    import types
+
+    calls = []
+
+    def locking(fd, mode, size):
+        calls.append((mode, size))
+        if len(calls) > 1:
+            raise OSError("locked")  # what Windows says to a second writer
+
+    monkeypatch.setitem(sys.modules, "fcntl", None)  # import fcntl: ImportError
+    monkeypatch.setitem(sys.modules, "msvcrt", types.SimpleNamespace(LK_NBLCK=2,
+                                                                     locking=locking))
+    try:
+        output.claim(tmp_path / "out", "optimise", "p")
+        with pytest.raises(MhdscramError, match="another mhdscram run is writing"):
+            output.claim(tmp_path / "out", "optimise", "p")
+    finally:
+        output.release()
+    assert calls == [(2, 1), (2, 1)]
+
+
 def test_result_json_is_standard_with_a_status_and_csv_has_no_negative_zero(tmp_path):
     written = write_result(_fake_result(objective=math.nan), tmp_path)
     text = (tmp_path / "result.json").read_text()
