@@ -289,7 +289,12 @@ def _optimum_at(optima: list, mach: float, path) -> dict:
     """The optimum's design inputs at flight Mach ``mach``."""
     for at, design in optima:
         if math.isclose(at, mach, rel_tol=1e-12):
-            return {k: float(v) for k, v in design.items() if k in INPUTS}
+            design = {k: v for k, v in design.items() if k in INPUTS}
+            blank = [k for k, v in design.items() if not isinstance(v, (int, float))]
+            if blank:  # null: the solve ended at a point that is not a number
+                raise InputError("--design", f"{path}'s optimum at M{mach:g} has no value "
+                                 f"of {blank[0]}")
+            return {k: float(v) for k, v in design.items()}
     raise InputError("--design", f"{path} has no optimum at M{mach:g}")
 
 

@@ -150,3 +150,12 @@ def test_bad_physics_flags_are_one_line(capsys, flags):
                    "enthalpy='thermally_perfect': its energy equation carries the heats of "
                    "formation (h = integral of Cp dT plus h_f), which the thesis' h = Cp T "
                    "cannot represent"]
+
+
+def test_an_optimum_that_is_not_a_number_is_one_line(tmp_path, capsys):
+    _, start = _start(BASE)
+    write_result(_result({**start, "magnetic_field": float("nan")}), tmp_path)  # null
+    assert main(["evaluate", str(BASE), "--design", str(tmp_path / "result.json")]) == 1
+    assert capsys.readouterr().err.strip().splitlines() == [
+        f"mhdscram evaluate: error: --design: {tmp_path / 'result.json'}'s optimum at M12 "
+        "has no value of magnetic_field"]
