@@ -699,9 +699,9 @@ def _interrupt_line(command: str, out: Path | None, number: int) -> str:
 
 def main(argv=None) -> int:
     """Run the command line; returns the process exit code. Called without ``argv`` (as
-    the program) it runs the command in a supervised child
-    (:func:`mhdscram.interrupts.supervise`); with ``argv``, SIGINT raises KeyboardInterrupt
-    while it runs (:func:`mhdscram.interrupts.on_signal`)."""
+    the program) it runs the command in a supervised child and the calling process ends
+    with its exit code (:func:`mhdscram.interrupts.supervise`); with ``argv``, SIGINT
+    raises KeyboardInterrupt while it runs (:func:`mhdscram.interrupts.on_signal`)."""
     from .design.problem import ProblemError
 
     parser = _parser()
@@ -714,9 +714,7 @@ def main(argv=None) -> int:
         return _interrupt_line(args.command, out, number)
 
     try:
-        code = interrupts.start(program, line)
-        if code is not None:  # the supervisor: the command ran in its child
-            return code
+        interrupts.start(program, line)  # as the program: from here on in a child
         code = args.run(args)
         interrupts.raise_if_interrupted()
         sys.stdout.flush()

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import select
 import signal
 import sys
 import threading
@@ -203,17 +204,22 @@ def _end_with(parent: int) -> None:
         os.kill(os.getpid(), signal.SIGTERM)
 
 
-def supervise(line) -> int | None:
-    """Run the command in a forked child and supervise it: returns None in the child, the
-    exit code in the parent. A signal reaches the child (forwarded once, the same signal); if it
-    has not ended :data:`GRACE` seconds later (it is in C code, where a Python signal
-    handler does not run and ``system()`` ignores SIGINT), the parent freezes the child
-    (SIGSTOP: it prints nothing more), stops every process below it (:func:`stop`: a
-    cache build's helper cleans up on SIGINT), kills it, removes its temporary files from
-    the folder it claimed, says the one line ``line(folder, number)`` unless the child
-    said it, and exits with 128 + the signal's number. The caller blocks :data:`SIGNALS`
-    before (:func:`start`), and each side unblocks them once its handlers are set: a
-    signal that comes meanwhile waits for them."""
+MASKED = (*SIGNALS, signal.SIGCHLD)
+"""The signals blocked across the fork (:func:`start`), until each side's handlers are set."""
+POLL = 0.5
+"""Seconds between the supervisor's looks at its child when no signal wakes it (a safety
+net: a signal, the child's SIGCHLD among them, wakes it at once)."""
+
+
+def supervise(line) -> None:
+    """Run the command in a forked child and supervise it; returns only in the child.
+    The parent ends (``os._exit``: its copy of the modules is not torn down a second
+    time) with the child's exit code, 128 + N if a signal N ended it. A signal reaches
+    the child (forwarded once, the same signal); if it has not ended :data:`GRACE`
+    seconds later (it is in C code, where a Python signal handler does not run and
+    ``system()`` ignores SIGINT), the parent ends it (:func:`_end`). The caller blocks
+    :data:`MASKED` before (:func:`start`), and each side unblocks them once its handlers
+    are set: a signal that comes meanwhile waits for them."""
     for stream in (sys.stdout, sys.stderr):  # nothing buffered is written twice
         stream.flush()
     read, write = os.pipe()
@@ -223,69 +229,93 @@ def supervise(line) -> int | None:
         os.close(read)
         _Signal.supervisor = write
         _end_with(parent)
-        return None
+        return
     os.close(write)
     received: list = []
+    status = _watch(child, received)
+    code = _exit_code(status) if status is not None else _end(child, read, received[0], line)
+    for stream in (sys.stdout, sys.stderr):
+        stream.flush()
+    os._exit(code)
+
+
+def _watch(child: int, received: list) -> int | None:
+    """Wait for ``child`` (the signals that come appended to ``received``, the first
+    forwarded): its wait status once it ends, or None if it has not ended :data:`GRACE`
+    seconds after a signal."""
+    wake, woken = os.pipe()
+    for end in (wake, woken):
+        os.set_blocking(end, False)
+    signal.set_wakeup_fd(woken)
+    signal.signal(signal.SIGCHLD, lambda number, frame: None)
     for number in SIGNALS:
         signal.signal(number, lambda number, frame: received.append(number))
-    signal.pthread_sigmask(signal.SIG_UNBLOCK, SIGNALS)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, MASKED)
     deadline = None
     while True:
         done, status = os.waitpid(child, os.WNOHANG)
         if done:
-            return _exit_code(status)
+            return status
+        now = time.monotonic()
         if received and deadline is None:
-            deadline = time.monotonic() + GRACE
+            deadline = now + GRACE
             with contextlib.suppress(OSError):
                 os.kill(child, received[0])
-        if deadline is not None and time.monotonic() > deadline:
-            break
-        time.sleep(0.02)
-    with contextlib.suppress(OSError):  # frozen: it prints nothing of what follows
+        if deadline is not None and now >= deadline:
+            return None
+        select.select([wake], [], [], POLL if deadline is None else min(POLL, deadline - now))
+        with contextlib.suppress(OSError):
+            os.read(wake, 1 << 10)
+
+
+def _end(child: int, told, number: int, line) -> int:
+    """End ``child``, which a signal ``number`` did not end: freeze it (SIGSTOP: it prints
+    nothing more), stop every process below it (:func:`stop`: a cache build's helper
+    cleans up on SIGINT), kill it, remove its temporary files from the folders it
+    claimed (as it said on the pipe ``told``), say the one line ``line(folder, number)``
+    unless it said it; returns 128 + ``number``."""
+    with contextlib.suppress(OSError):
         os.kill(child, signal.SIGSTOP)
     stop_below(child)
     with contextlib.suppress(OSError):
         os.kill(child, signal.SIGKILL)
         os.waitpid(child, 0)
-    os.set_blocking(read, False)
+    os.set_blocking(told, False)
     try:
-        told = os.read(read, 1 << 16).decode().splitlines()
+        lines = os.read(told, 1 << 16).decode().splitlines()
     except OSError:
-        told = []
-    folders = [line for line in told if line != SAID.decode().strip()]
+        lines = []
+    folders = [text for text in lines if text != SAID.decode().strip()]
     for folder in folders:
         for spare in Path(folder).glob(f".*.{child}.tmp"):
             spare.unlink(missing_ok=True)
-    out = Path(folders[-1]) if folders else None
-    if len(folders) == len(told):
-        print(line(out, received[0]), file=sys.stderr, flush=True)
-    return 128 + received[0]
+    if len(folders) == len(lines):
+        out = Path(folders[-1]) if folders else None
+        print(line(out, number), file=sys.stderr, flush=True)
+    return 128 + number
 
 
-def start(program: bool, line):
+def start(program: bool, line) -> None:
     """Take the signals for one command: as the program (``program``, with ``fork``) run
-    it in a supervised child (:func:`supervise`: returns the exit code in the parent),
-    else raise KeyboardInterrupt on SIGINT while it runs. Returns None where the command
-    is to run; a signal that came before the handler was set raises KeyboardInterrupt
-    here (call it inside the command's ``try``). Off the main thread signals are left
-    alone."""
+    it in a supervised child (:func:`supervise`: the parent process ends there, with the
+    command's exit code), else raise KeyboardInterrupt on SIGINT while it runs. Returns
+    where the command is to run; a signal that came before the handler was set raises
+    KeyboardInterrupt here (call it inside the command's ``try``). Off the main thread
+    signals are left alone."""
     _Signal.received.clear()
     output.INTERRUPTED.clear()
     _Signal.previous = None
     if threading.current_thread() is not threading.main_thread():
-        return None
+        return
     if program and hasattr(os, "fork"):
-        signal.pthread_sigmask(signal.SIG_BLOCK, SIGNALS)
-        code = supervise(line)
-        if code is not None:
-            return code
+        signal.pthread_sigmask(signal.SIG_BLOCK, MASKED)
+        supervise(line)  # the parent ends in it
         _Signal.program = True
         for number in SIGNALS:
             signal.signal(number, on_signal)
-        signal.pthread_sigmask(signal.SIG_UNBLOCK, SIGNALS)  # one that came is raised here
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, MASKED)  # one that came is raised here
     else:
         _Signal.previous = signal.signal(signal.SIGINT, on_signal)
-    return None
 
 
 def interrupted(line, program: bool) -> int:
