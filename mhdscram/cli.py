@@ -387,8 +387,9 @@ def cmd_optimise(args) -> int:
 
 
 def _build_note(config: EngineConfig, points: int) -> str:
-    """What the first solve's build costs: about 10 s a point with the thesis' models, far
-    more with a real-physics model (docs/performance.md), nothing once cached."""
+    """The optimise line's note on the first solve's build of its derivatives: the thesis
+    models' estimate by number of points, or, with a real-physics model, that the build is
+    long unless cached (figures in docs/performance.md)."""
     thesis = EngineConfig(enthalpy=config.enthalpy)
     if all(getattr(config, slot) == getattr(thesis, slot) for slot in MODEL_SLOTS):
         return (f"the first solve of a problem builds its derivatives, about "
