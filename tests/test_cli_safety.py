@@ -421,6 +421,15 @@ def test_check_refuses_what_optimise_would_with_file_and_line(tmp_path, capsys, 
     assert where.rpartition(":")[2].isdigit()  # a line, never '-'
 
 
+def test_a_schedule_named_as_a_path_is_refused(tmp_path, capsys):
+    text = (ROOT / "designs" / "multipoint_m8_m12.yaml").read_text()
+    code, err, path = _check(tmp_path, capsys, text.replace("name: multipoint-m8-m12",
+                                                            "name: .."))
+    assert code == 1 and err == [
+        f"{path}:{_line(text, 'name: ')}: name: must be letters, digits, '.', '_' or '-' and "
+        "not a path such as '..' (it names the output folder), got '..'"]
+
+
 def test_every_bad_physics_option_is_reported_at_once(tmp_path, capsys):
     text = SEEDED.replace("chemistry: equilibrium", "chemistry: wrong").replace(
         "seed: K", "seed: Na").replace("electrodes: continuous_faraday", "electrodes: bogus")

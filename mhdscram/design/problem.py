@@ -306,7 +306,8 @@ class MultiPointProblem(_Design):
 
 def _check(p: MultiPointProblem) -> list:
     """(path, message) of everything wrong; the per-point checks are problem.py's."""
-    issues = []
+    reason = name_issue(p.name)  # the points' names (NAME-M8) would hide a '..'
+    issues = [] if reason is None else [("name", reason)]
     machs = p.machs
     if not isinstance(machs, tuple) or not machs:
         return [("flight.machs", f"must be a non-empty list of Mach numbers, got {machs!r}")]
