@@ -13,7 +13,9 @@ the work is, with no process left behind and no result renamed into place after 
   seconds later it is in C code that does not look at signals (a compile, where
   ``system()`` ignores SIGINT, an IPOPT iteration, a cache load), and the parent freezes
   it, stops every process below it (:func:`stop`), kills it, removes its temporary files
-  from the folder it claimed and says the one line itself.
+  from the folder it claimed and says the one line itself. The parent forwards the signal
+  it got and ends with the child's exit code; on Linux the child is sent SIGTERM if the
+  parent ends first (even by ``kill -9``).
 
 The one line's words are the caller's (a function of the claimed folder and the signal's
 number); this module only decides when it is said, and that it is said once.
@@ -49,7 +51,7 @@ class _Signal:
     """The signal being handled: its number, whether its one line has been said, the
     output folder the command claimed (what that line speaks of) and, in the program, the
     real stderr kept for that line (:func:`_silence`) and the pipe to the supervisor
-    (:func:`supervise`)."""
+    (:func:`supervise`); in process, the SIGINT handler to give back."""
 
     number = signal.SIGINT
     received = threading.Event()
