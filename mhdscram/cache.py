@@ -245,7 +245,8 @@ def jit_options(instructions: int = 0) -> dict:
     return options
 
 
-NOT_MODEL = ("studies", "cli.py", "plots.py", "report.py", "__main__.py")
+NOT_MODEL = ("studies", "cli.py", "plots.py", "report.py", "__main__.py", "output.py",
+             "interrupts.py")
 """Parts of the package that build no CasADi function (left out of the fingerprint)."""
 
 

@@ -188,7 +188,7 @@ class EngineConfig:
     def __post_init__(self):
         if self.seed not in SEEDS:
             raise OptionError("seed", f"seed must be one of {', '.join(map(repr, SEEDS))}, "
-                             f"not {self.seed!r}")
+                                      f"not {self.seed!r}")
         if self.hall_parameter_per_tesla is not None:
             object.__setattr__(self, "conductivity_model", _constant_with_mobility(
                 self.conductivity_model, self.hall_parameter_per_tesla))
@@ -206,17 +206,17 @@ class EngineConfig:
                                   f"{self._chemistry_name()!r}")
             object.__setattr__(self, "chemistry", FrozenAfterChemistry(self.freeze_at))
         if self.enthalpy not in ("thesis", "thermally_perfect"):
-            raise OptionError(
-                "enthalpy", f"enthalpy must be 'thesis' or 'thermally_perfect', not {self.enthalpy!r}")
+            raise OptionError("enthalpy", "enthalpy must be 'thesis' or 'thermally_perfect', "
+                                          f"not {self.enthalpy!r}")
         if self.formulation not in ("exact", "smooth"):
-            raise OptionError("formulation", f"formulation must be 'exact' or 'smooth', "
-                              f"not {self.formulation!r}")
+            raise OptionError("formulation", "formulation must be 'exact' or 'smooth', "
+                                             f"not {self.formulation!r}")
         if (self.chemistry.equilibrium or self.chemistry.finite_rate) \
                 and self.enthalpy != "thermally_perfect":
             raise OptionError("enthalpy", f"chemistry={self._chemistry_name()!r} needs "
-                              "enthalpy='thermally_perfect': its "
-                             "energy equation carries the heats of formation (h = integral of "
-                             "Cp dT plus h_f), which the thesis' h = Cp T cannot represent")
+                              "enthalpy='thermally_perfect': its energy equation carries the "
+                              "heats of formation (h = integral of Cp dT plus h_f), which the "
+                              "thesis' h = Cp T cannot represent")
         for f in fields(self):
             value = getattr(self, f.name)
             if f.name.endswith("_steps") and not (isinstance(value, int) and value >= 4):
@@ -227,56 +227,71 @@ class EngineConfig:
             if not getattr(self, name) > 0:
                 raise OptionError(name, f"{name} must be positive, got {getattr(self, name)}")
         if self.choked_margin is not None and not self.choked_margin > 0:
-            raise OptionError("choked_margin", f"choked_margin must be positive or None, got {self.choked_margin!r}")
+            raise OptionError("choked_margin", "choked_margin must be positive or None, "
+                                               f"got {self.choked_margin!r}")
         if not self.magnet_volume_factor >= 1.0:
-            raise OptionError("magnet_volume_factor", f"magnet_volume_factor must be at least 1, got "
-                             f"{self.magnet_volume_factor!r}")
+            raise OptionError("magnet_volume_factor", "magnet_volume_factor must be at least 1, "
+                                                      f"got {self.magnet_volume_factor!r}")
         self._check_electrode_losses()
         if self.magnet_specific_stored_energy is not None and \
                 not self.magnet_specific_stored_energy > 0:
-            raise OptionError("magnet_specific_stored_energy", "magnet_specific_stored_energy must be positive [J/kg], got "
-                             f"{self.magnet_specific_stored_energy!r}")
+            raise OptionError("magnet_specific_stored_energy",
+                              "magnet_specific_stored_energy must be positive [J/kg], got "
+                              f"{self.magnet_specific_stored_energy!r}")
 
     def _check_electrode_losses(self):
+        """The electrode-loss, section and generator-wall options (docs/model-notes.md, "The
+        real MHD channel")."""
         if self.electrode_losses not in LOSS_MODELS:
-            raise OptionError("electrode_losses", f"electrode_losses must be one of {', '.join(map(repr, LOSS_MODELS))}"
-                             f", not {self.electrode_losses!r}")
+            raise OptionError("electrode_losses", "electrode_losses must be one of "
+                              f"{', '.join(map(repr, LOSS_MODELS))}, "
+                              f"not {self.electrode_losses!r}")
         drop = self.electrode_sheath_drop
         if self.electrode_losses != "none" and drop is None:
-            raise OptionError("electrode_sheath_drop", f"electrode_losses={self.electrode_losses!r} needs "
-                             "electrode_sheath_drop [V] (no default: typically 50-200 V)")
+            raise OptionError("electrode_sheath_drop", f"electrode_losses="
+                              f"{self.electrode_losses!r} needs electrode_sheath_drop [V] "
+                              "(no default: typically 50-200 V)")
         if drop is not None and not 0.0 <= drop < math.inf:
-            raise OptionError("electrode_sheath_drop", f"electrode_sheath_drop must be a finite number >= 0 [V], got "
-                             f"{drop!r}")
-        if self.generator_stanton_number is not None and \
-                not 0.0 < self.generator_stanton_number < 1.0:
-            raise OptionError("generator_stanton_number", "generator_stanton_number must be in (0, 1), got "
-                             f"{self.generator_stanton_number!r}")
+            raise OptionError("electrode_sheath_drop", "electrode_sheath_drop must be a finite "
+                              f"number >= 0 [V], got {drop!r}")
+        stanton = self.generator_stanton_number
+        if stanton is not None and not 0.0 < stanton < 1.0:
+            raise OptionError("generator_stanton_number", "generator_stanton_number must be in "
+                              f"(0, 1), got {stanton!r}")
         for name in ("generator_friction_coefficient", "generator_wall_temperature"):
             if not 0.0 <= getattr(self, name) < math.inf:
                 raise OptionError(name, f"{name} must be a finite number >= 0, got "
-                                 f"{getattr(self, name)!r}")
-        sections = self.electrode_sections
-        if sections is not None and not (isinstance(sections, int) and sections >= 1):
-            raise OptionError("electrode_sections", f"electrode_sections must be an integer >= 1 or None, got "
-                             f"{sections!r}")
-        if sections is not None and self.electrodes.wiring not in SECTIONED_WIRINGS:
-            raise OptionError("electrode_sections", f"electrode_sections loads {' or '.join(SECTIONED_WIRINGS)} "
-                             f"electrodes, not {self.electrodes.wiring!r} (segmented electrodes "
-                             "are loaded segment by segment)")
-        if sections is not None and (self.chemistry.finite_rate
-                                     or isinstance(self.chemistry, FrozenAfterChemistry)):
-            raise OptionError("electrode_sections", "electrode_sections needs a chemistry "
-                              "without marched species rows (not finite_rate or frozen_after)")
+                                  f"{getattr(self, name)!r}")
+        self._check_sections()
         if self.electrode_pitch is not None and not 0.0 < self.electrode_pitch < math.inf:
-            raise OptionError("electrode_pitch", f"electrode_pitch must be positive [m], got {self.electrode_pitch!r}")
+            raise OptionError("electrode_pitch", "electrode_pitch must be positive [m], got "
+                              f"{self.electrode_pitch!r}")
         thickness = self.electrode_boundary_layer_thickness
         if thickness is not None and not 0.0 < thickness < math.inf:
-            raise OptionError("electrode_boundary_layer_thickness", "electrode_boundary_layer_thickness must be positive [m], got "
-                             f"{thickness!r}")
-        if not (isinstance(self.electrode_layer_nodes, int) and self.electrode_layer_nodes >= 4):
-            raise OptionError("electrode_layer_nodes", f"electrode_layer_nodes must be an integer >= 4, got "
-                             f"{self.electrode_layer_nodes!r}")
+            raise OptionError("electrode_boundary_layer_thickness",
+                              "electrode_boundary_layer_thickness must be positive [m], got "
+                              f"{thickness!r}")
+        nodes = self.electrode_layer_nodes
+        if not (isinstance(nodes, int) and nodes >= 4):
+            raise OptionError("electrode_layer_nodes", "electrode_layer_nodes must be an "
+                              f"integer >= 4, got {nodes!r}")
+
+    def _check_sections(self):
+        sections = self.electrode_sections
+        if sections is None:
+            return
+        if not (isinstance(sections, int) and sections >= 1):
+            raise OptionError("electrode_sections", "electrode_sections must be an integer "
+                              f">= 1 or None, got {sections!r}")
+        if self.electrodes.wiring not in SECTIONED_WIRINGS:
+            raise OptionError("electrode_sections", "electrode_sections loads "
+                              f"{' or '.join(SECTIONED_WIRINGS)} electrodes, not "
+                              f"{self.electrodes.wiring!r} (segmented electrodes are loaded "
+                              "segment by segment)")
+        if self.chemistry.finite_rate or isinstance(self.chemistry, FrozenAfterChemistry):
+            raise OptionError("electrode_sections", "electrode_sections needs a chemistry "
+                              "whose march carries no species rows (not "
+                              f"{self._chemistry_name()!r})")
 
     @property
     def electrode_wall_temperature(self) -> float:
@@ -324,13 +339,15 @@ def _constant_with_mobility(model, mobility) -> ConstantConductivity:
     except ValueError as error:
         raise OptionError("hall_parameter_per_tesla", str(error)) from None
     if model not in ("constant", ConstantConductivity(), constant):
-        raise OptionError("hall_parameter_per_tesla", "hall_parameter_per_tesla sets beta = mu_e B of conductivity_model "
-                         f"'constant' only, not of {model!r} (the seeded plasma computes beta)")
+        raise OptionError("hall_parameter_per_tesla",
+                          "hall_parameter_per_tesla sets beta = mu_e B of conductivity_model "
+                          f"'constant' only, not of {model!r} (the seeded plasma computes beta)")
     return constant
 
 
 def _model(name, value, models):
     """The default model object of the ``models`` entry ``value`` of field ``name``."""
     if value not in models:
-        raise OptionError(name, f"{name} must be one of {', '.join(map(repr, models))}, not {value!r}")
+        raise OptionError(name, f"{name} must be one of {', '.join(map(repr, models))}, "
+                                f"not {value!r}")
     return models[value]()

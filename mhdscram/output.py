@@ -32,7 +32,8 @@ from .errors import MhdscramError
 MARKER = ".mhdscram.json"
 """The marker file of a claimed folder: ``{"command": ..., "name": ...}``."""
 LOCK = ".mhdscram.lock"
-"""The lock file a writing command holds (``fcntl.flock``, exclusive)."""
+"""The lock file a writing command holds (``fcntl.flock``, exclusive; Windows:
+``msvcrt.locking``)."""
 RESULT_FILES = {"result.json": "optimise", "points.jsonl": "sweep", "points.json": "sweep",
                 "front.json": "front", "fig5_01.png": "figures", "tables.json": "figures"}
 """Files that say, in a folder without a marker (written by the library, or by an earlier
@@ -125,14 +126,26 @@ def _owner(folder: Path):
         return None
 
 
+def _take(handle) -> None:
+    """Lock the open file ``handle`` exclusively, at once or OSError: ``fcntl.flock``, or
+    where there is no fcntl (Windows) ``msvcrt.locking`` of its first byte."""
+    try:
+        import fcntl
+    except ImportError:
+        import msvcrt
+
+        handle.seek(0)
+        msvcrt.locking(handle.fileno(), msvcrt.LK_NBLCK, 1)
+        return
+    fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+
+
 def _lock(folder: Path) -> None:
     """Take the folder's writer lock for the rest of this process (MhdscramError if another
     process holds it)."""
-    import fcntl
-
     handle = open(folder / LOCK, "a+")  # noqa: SIM115 (held until the process ends)
     try:
-        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        _take(handle)
     except OSError:
         handle.close()
         raise MhdscramError(f"another mhdscram run is writing to {folder} (it holds "
@@ -140,28 +153,74 @@ def _lock(folder: Path) -> None:
     _HELD.append(handle)
 
 
+def _forget_locks() -> None:
+    """In a forked child (a figures pool's worker): close its copies of the lock files.
+    The lock stays the parent's (``flock`` ends with the last descriptor), and a worker
+    left running after its parent is killed does not keep the folder locked."""
+    while _HELD:
+        with contextlib.suppress(OSError):
+            _HELD.pop().close()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_forget_locks)
+
+
+def _running(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:  # another user's process
+        return True
+    return True
+
+
+def _remove_spares(folder: Path) -> None:
+    """Remove the temporary files (:func:`temporary`) of writers that have ended (a
+    ``kill -9``, a power cut) from the folder this process has just locked."""
+    for spare in folder.glob(".*.tmp"):
+        pid = spare.name.rsplit(".", 2)[-2]
+        if pid.isdigit() and int(pid) != os.getpid() and not _running(int(pid)):
+            with contextlib.suppress(OSError):
+                spare.unlink()
+
+
 def claim(folder, command: str, name: str, force: bool = False) -> Path:
     """Lock ``folder`` (made if need be) for this process and mark it as holding the
     results of ``command`` for ``name``; refuse (MhdscramError) a folder holding another
-    command's or another problem's results unless ``force``."""
+    command's or another problem's results unless ``force``. The temporary files of
+    writers that ended without cleaning up are removed."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     _lock(folder)
-    owner = _owner(folder)
-    if not force:
-        if owner is not None and owner != (command, name):
-            raise MhdscramError(f"{folder} holds the results of `{owner[0]}` for {owner[1]!r}, "
-                                f"not of `{command}` for {name!r}; choose another folder or "
-                                "pass --force to write there anyway")
-        found = [f for f, kind in RESULT_FILES.items()
-                 if kind != command and (folder / f).exists()]
-        if owner is None and found:
-            raise MhdscramError(f"{folder} holds the results of `{RESULT_FILES[found[0]]}` "
-                                f"({found[0]}), not of `{command}`; choose another folder or "
-                                "pass --force to write there anyway")
+    try:
+        owner = _refused(folder, command, name, force)
+    except MhdscramError:
+        _HELD.pop().close()  # a refused folder is not kept locked
+        raise
+    _remove_spares(folder)
     if owner != (command, name):
         write_text(folder / MARKER, json_text({"command": command, "name": name}))
     return folder
+
+
+def _refused(folder: Path, command: str, name: str, force: bool):
+    """The folder's owner (command, name) or None; MhdscramError if it holds another
+    command's or problem's results and not ``force``."""
+    owner = _owner(folder)
+    if force:
+        return owner
+    if owner is not None and owner != (command, name):
+        raise MhdscramError(f"{folder} holds the results of `{owner[0]}` for {owner[1]!r}, "
+                            f"not of `{command}` for {name!r}; choose another folder or "
+                            "pass --force to write there anyway")
+    found = [f for f, kind in RESULT_FILES.items() if kind != command and (folder / f).exists()]
+    if owner is None and found:
+        raise MhdscramError(f"{folder} holds the results of `{RESULT_FILES[found[0]]}` "
+                            f"({found[0]}), not of `{command}`; choose another folder or "
+                            "pass --force to write there anyway")
+    return owner
 
 
 def release() -> None:

@@ -85,14 +85,80 @@ def test_ctrl_c_in_a_solve_is_exit_130_one_line_and_keeps_the_earlier_files(tmp_
                                         f"{out} keeps its earlier files"]
     assert (out / "result.json").read_text() == '{"earlier": true}'
     assert {p.name for p in out.iterdir()} == {output.LOCK, output.MARKER, "result.json"}
-    assert _gone(int(helper))  # killed after cli.STOP_WAIT, not orphaned
+    assert _gone(int(helper))  # killed after interrupts.STOP_WAIT, not orphaned
+
+
+def test_sigterm_in_a_solve_is_exit_143_and_says_terminated(tmp_path):
+    out = tmp_path / "out"
+    process = _program(BLOCKED_SOLVE, "optimise", "-o", str(out))
+    assert process.stdout.readline().startswith("optimising")
+    assert process.stdout.readline().startswith("SOLVING")
+    process.send_signal(signal.SIGTERM)
+    _, err = process.communicate(timeout=30)
+    assert process.returncode == 143
+    assert err.strip().splitlines() == [f"mhdscram optimise: terminated; nothing was written, "
+                                        f"{out} keeps its earlier files"]
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="PR_SET_PDEATHSIG")
+def test_a_killed_program_leaves_no_command_running(tmp_path):
+    """kill -9 of the program's process (the supervisor) ends its command too."""
+    from mhdscram.interrupts import descendants
+
+    process = _program(BLOCKED_SOLVE, "optimise", "-o", str(tmp_path / "out"))
+    assert process.stdout.readline().startswith("optimising")
+    assert process.stdout.readline().startswith("SOLVING")
+    below = descendants(process.pid)
+    process.kill()
+    process.wait(timeout=10)
+    deadline = time.monotonic() + 10
+    while not all(_gone(pid) for pid in below):
+        assert time.monotonic() < deadline, [p for p in below if not _gone(p)]
+        time.sleep(0.05)
+
+
+SIGNAL_BEFORE_HANDLER = """
+    import os, signal, sys
+    from mhdscram.cli import main
+
+    fork = os.fork
+
+    def early():  # the signal comes in the child before its handler is set
+        pid = fork()
+        if pid == 0:
+            os.kill(os.getpid(), signal.SIGTERM)
+        return pid
+
+    os.fork = early
+    sys.exit(main())
+"""
+
+KILLED_CHILD = """
+    import os, signal, sys
+    import mhdscram.design.optimisation as optimisation
+    from mhdscram.cli import main
+
+    optimisation.optimise = lambda *a, **k: os.kill(os.getpid(), signal.SIGKILL)
+    sys.exit(main())
+"""
+
+
+def test_a_signal_before_the_handler_and_a_killed_command_have_a_shells_exit_code(tmp_path):
+    process = _program(SIGNAL_BEFORE_HANDLER, "check", str(ROOT / "designs" /
+                                                           "thesis_base_case.yaml"))
+    out, err = process.communicate(timeout=60)
+    assert process.returncode == 143 and out == ""
+    assert err.strip().splitlines() == ["mhdscram check: terminated"]
+    process = _program(KILLED_CHILD, "optimise", "-o", str(tmp_path / "out"))
+    _, err = process.communicate(timeout=60)
+    assert process.returncode == 128 + signal.SIGKILL, err  # 137, as a shell says it
 
 
 @pytest.mark.skipif(not pathlib.Path("/proc/self/task").is_dir(), reason="Linux /proc")
 def test_ctrl_c_in_a_c_compile_is_exit_130_one_line_and_no_compiler_left(tmp_path):
     """system() ignores SIGINT while the compiler runs: the supervisor ends it anyway."""
     from mhdscram import cache
-    from mhdscram.cli import _descendants
+    from mhdscram.interrupts import descendants as _descendants
 
     if cache.compiler() is None:
         pytest.skip("no C compiler on PATH")
@@ -213,6 +279,67 @@ def test_a_second_writer_to_one_folder_is_refused(tmp_path):
         f"{out / output.LOCK}); wait for it or choose another folder"]
 
 
+@pytest.mark.skipif(not hasattr(os, "fork"), reason="fork")
+def test_a_forked_worker_does_not_keep_the_lock_and_dead_writers_spares_go(tmp_path):
+    out = tmp_path / "out"
+    output.claim(out, "figures", "thesis-figures")
+    read, write = os.pipe()
+    worker = os.fork()  # a figures pool's worker, left running
+    if worker == 0:
+        os.write(write, b"started")
+        time.sleep(5)
+        os._exit(0)
+    try:
+        assert os.read(read, 7) == b"started"
+        output.release()
+        dead = out / ".result.json.999999999.tmp"  # a writer killed with -9
+        mine = out / f".result.json.{os.getpid()}.tmp"
+        dead.write_text("half")
+        mine.write_text("being written")
+        output.claim(out, "figures", "thesis-figures")  # not refused: the lock is free
+        assert not dead.exists() and mine.exists()
+    finally:
+        output.release()
+        os.kill(worker, signal.SIGKILL)
+        os.waitpid(worker, 0)
+        os.close(read)
+        os.close(write)
+
+
+def test_nothing_is_renamed_into_place_once_interrupted(tmp_path):
+    path = tmp_path / "result.json"
+    path.write_text("earlier")
+    output.INTERRUPTED.set()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            output.write_text(path, "half of a later result")
+    finally:
+        output.INTERRUPTED.clear()
+    assert path.read_text() == "earlier" and list(tmp_path.iterdir()) == [path]
+
+
+def test_without_fcntl_the_lock_is_msvcrts(tmp_path, monkeypatch):
+    import types
+
+    calls = []
+
+    def locking(fd, mode, size):
+        calls.append((mode, size))
+        if len(calls) > 1:
+            raise OSError("locked")  # what Windows says to a second writer
+
+    monkeypatch.setitem(sys.modules, "fcntl", None)  # import fcntl: ImportError
+    monkeypatch.setitem(sys.modules, "msvcrt", types.SimpleNamespace(LK_NBLCK=2,
+                                                                     locking=locking))
+    try:
+        output.claim(tmp_path / "out", "optimise", "p")
+        with pytest.raises(MhdscramError, match="another mhdscram run is writing"):
+            output.claim(tmp_path / "out", "optimise", "p")
+    finally:
+        output.release()
+    assert calls == [(2, 1), (2, 1)]
+
+
 def test_result_json_is_standard_with_a_status_and_csv_has_no_negative_zero(tmp_path):
     written = write_result(_fake_result(objective=math.nan), tmp_path)
     text = (tmp_path / "result.json").read_text()
@@ -228,6 +355,28 @@ def test_result_json_is_standard_with_a_status_and_csv_has_no_negative_zero(tmp_
     assert output.json_text({"a": np.float64(np.inf), "b": [np.nan, -0.0]}) == \
         '{\n  "a": null,\n  "b": [\n    null,\n    -0.0\n  ]\n}'
     assert output.csv_number(-0.0) == "0.0" and output.csv_number(np.nan) == ""
+
+
+def test_a_sweeps_journal_and_files_are_standard_json(tmp_path, capsys, monkeypatch):
+    from mhdscram.studies import sweep as sweep_module
+
+    evaluate_row = sweep_module._evaluate_row
+
+    def with_nan(inputs):  # a point whose figures are not numbers
+        return {**evaluate_row(inputs), "total_isp": math.nan, "thrust": -math.inf}
+
+    monkeypatch.setattr(sweep_module, "_evaluate_row", with_nan)
+    assert main(["sweep", str(_tiny_sweep(tmp_path)), "-o", str(tmp_path / "out")]) == 0
+
+    def refuse(constant):
+        raise ValueError(f"not JSON: {constant}")
+
+    journal, = (tmp_path / "out" / "points.jsonl").read_text().splitlines()
+    row = json.loads(journal, parse_constant=refuse)["row"]
+    assert row["total_isp"] is None and row["thrust"] is None
+    point, = json.loads((tmp_path / "out" / "points.json").read_text(),
+                        parse_constant=refuse)["points"]
+    assert point["total_isp"] is None
 
 
 # --- item 4: runaway inputs and check = optimise's rules ---------------------------------
@@ -272,6 +421,15 @@ def test_check_refuses_what_optimise_would_with_file_and_line(tmp_path, capsys, 
     assert where.rpartition(":")[2].isdigit()  # a line, never '-'
 
 
+def test_a_schedule_named_as_a_path_is_refused(tmp_path, capsys):
+    text = (ROOT / "designs" / "multipoint_m8_m12.yaml").read_text()
+    code, err, path = _check(tmp_path, capsys, text.replace("name: multipoint-m8-m12",
+                                                            "name: .."))
+    assert code == 1 and err == [
+        f"{path}:{_line(text, 'name: ')}: name: must be letters, digits, '.', '_' or '-' and "
+        "not a path such as '..' (it names the output folder), got '..'"]
+
+
 def test_every_bad_physics_option_is_reported_at_once(tmp_path, capsys):
     text = SEEDED.replace("chemistry: equilibrium", "chemistry: wrong").replace(
         "seed: K", "seed: Na").replace("electrodes: continuous_faraday", "electrodes: bogus")
@@ -300,7 +458,8 @@ def test_huge_sweeps_are_refused_at_once_without_forming_their_points(tmp_path, 
         assert len(err) == 1 and said in err[0] and err[0].startswith(f"{sweep}:")
 
 
-def test_sweep_names_that_are_paths_are_refused(tmp_path, capsys):
+def test_sweep_names_that_are_paths_are_refused(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # were it let through, results/.. is tmp_path, not the repo
     sweep = tmp_path / "s.yaml"
     sweep.write_text("schema_version: 1\nname: ..\nmode: evaluate\nbase: {mach: 10}\n"
                      "parameters:\n  magnetic_field: [0.5]\n")

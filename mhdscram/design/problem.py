@@ -310,7 +310,8 @@ class MultiPointProblem(_Design):
 
 def _check(p: MultiPointProblem) -> list:
     """(path, message) of everything wrong; the per-point checks are problem.py's."""
-    issues = []
+    reason = name_issue(p.name)  # the points' names (NAME-M8) would hide a '..'
+    issues = [] if reason is None else [("name", reason)]
     machs = p.machs
     if not isinstance(machs, tuple) or not machs:
         return [("flight.machs", f"must be a non-empty list of Mach numbers, got {machs!r}")]
@@ -516,9 +517,9 @@ def _config_issue(error, physics) -> tuple:
 
 
 def _physics_issues(p: Problem) -> list:
-    """The physics options must make an EngineConfig: each option alone (every bad one is
-    reported at once, its error naming it), then all of them together; step counts are
-    capped at :data:`MAX_STEPS`."""
+    """The physics options must make an EngineConfig: every bad one is reported at once (an
+    option an error names is left out and the rest tried again, so an option that needs
+    another is checked with it); step counts are capped at :data:`MAX_STEPS`."""
     unknown = [k for k in p.physics if k not in PHYSICS or k == "enthalpy"]
     if unknown:
         return [(f"physics.{k}", f"unknown key; allowed: {', '.join(sorted(PHYSICS))}")
@@ -526,19 +527,20 @@ def _physics_issues(p: Problem) -> list:
     issues = [(f"physics.{k}", f"must be at most {MAX_STEPS} (the step-count cap), got {v!r}")
               for k, v in p.physics.items()
               if k.endswith("_steps") and _number(v) and v > MAX_STEPS]
-    for key, value in p.physics.items():
-        if any(path == f"physics.{key}" for path, _ in issues):
-            continue
+    capped = {path for path, _ in issues}
+    options = {k: v for k, v in p.physics.items() if f"physics.{k}" not in capped}
+    while True:  # each bad option once: its error names it, and it is left out to find the next
         try:
-            EngineConfig(enthalpy=p.enthalpy, **{key: value})
+            config = EngineConfig(enthalpy=p.enthalpy, **options)
+            break
         except (ValueError, TypeError) as error:
             issues.append(_config_issue(error, p.physics))
+            field = getattr(error, "field", None)
+            if field not in options:
+                break
+            del options[field]
     if issues:
         return issues
-    try:
-        config = p.config()
-    except (ValueError, TypeError) as error:
-        return [_config_issue(error, p.physics)]
     return _model_issues(p, config)
 
 

@@ -89,8 +89,8 @@ def _evaluate_defaults() -> dict:
 
 
 MAX_POINTS = 100_000
-"""Most points a sweep may have (about 15 minutes of thesis-model evaluations on one core;
-a grid's size is counted from its parameters' lengths, before any point is formed)."""
+"""Most points a sweep may have (docs/studies.md, "Sizes, folders and interrupts"); a grid's
+size is counted from its parameters' lengths, before any point is formed."""
 SCHEDULER_TIMEOUT = 10.0
 """Seconds to wait for a Dask scheduler to answer before the sweep says it is unreachable."""
 
@@ -753,7 +753,7 @@ def run_sweep(sweep: Sweep, output_dir, *, jobs: int = 1, scheduler=None, progre
         nonlocal computed
         key = keys[index]
         if key not in finished:
-            handle.write(json.dumps({"key": key, "row": row}) + "\n")
+            handle.write(json_text({"key": key, "row": row}, indent=None) + "\n")
             handle.flush()
             finished[key] = row
             computed += 1
