@@ -15,6 +15,13 @@ is -mdot integral dq_EM. dw_EM is the work of the Lorentz force per unit mass fl
 |dq_EM| by the Joule heat, which stays in the gas (docs/model-notes.md,
 Performance). Walls at 800 K with Cf = 0.001 (eqs. 4.4.6, 4.4.10), a straight upper
 wall at the generator angle theta_M, frozen composition.
+
+Options (docs/model-notes.md, "The real MHD channel"): electrode voltage losses
+(``config.electrode_losses``, :mod:`~mhdscram.components.electrode_losses`) put the sheaths
+and the electrode walls' boundary layers in series with the core and the load; with
+``config.electrode_sections`` each section of continuous electrodes holds one voltage, or
+each Hall section carries one current, solved with the march
+(:mod:`~mhdscram.components.sections`).
 """
 
 from __future__ import annotations
