@@ -6,7 +6,8 @@ floats and CasADi symbols, validated against the thesis' tables.
 
 __version__ = "0.1.0"
 
-from .analysis import MACH_RANGE, EngineResult, evaluate
+from .analysis import EngineResult, evaluate
+from .registry import MACH_RANGE
 from .flow.atmosphere import FlightCondition, flight_condition
 from .components.inlet import InletResult, inlet, oblique_shock
 from .config import EngineConfig

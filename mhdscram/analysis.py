@@ -14,8 +14,6 @@ from __future__ import annotations
 
 import contextlib
 import io
-import math
-import numbers
 from dataclasses import asdict, dataclass, field, fields, replace
 
 import numpy as np
@@ -25,13 +23,10 @@ from . import numerics as nx
 from .components.models import (CHEMISTRY_MODELS, CONDUCTIVITY_MODELS, ELECTRODES,
                                 SeededConductivity)
 from .config import EngineConfig
-from .registry import DESIGN, INPUTS
+from .registry import DESIGN, range_issue
 from .errors import InputError, ModelLimitError
 from .gas.thermo import T_RANGE
 
-MACH_RANGE = (7.0, 20.0)
-"""Flight Mach numbers the model accepts (the thesis studies 8-16; below M7 the combustor
-chokes for every design the choke rule reaches: docs/model-notes.md, Flight Mach range)."""
 
 
 @dataclass(frozen=True)
@@ -136,10 +131,6 @@ SCALARS = tuple(f for f in EngineResult.__dataclass_fields__
                 and f not in DESIGN)
 """The scalar outputs (the output registry's names, in its order)."""
 
-DESIGN_RANGES = {name: (i.lower, i.upper, "" if i.unit == "-" else i.unit)
-                 for name, i in INPUTS.items()}
-"""Physical range of each design input: (lowest, highest, unit), from the input registry;
-angles below the highest."""
 
 
 MODEL_SLOTS = {"chemistry": CHEMISTRY_MODELS, "conductivity_model": CONDUCTIVITY_MODELS,
@@ -175,20 +166,6 @@ def ignored_inputs(config: EngineConfig) -> tuple:
     return ("conductivity",) if isinstance(config.conductivity_model, SeededConductivity) else ()
 
 
-def range_issue(name, value):
-    """Why ``value`` is not a valid ``name`` (a design input or ``mach``), or None."""
-    if not isinstance(value, numbers.Real) or isinstance(value, bool) or not math.isfinite(value):
-        return f"must be a finite number, got {value!r}"
-    if name == "mach":
-        low, high, unit = MACH_RANGE[0], MACH_RANGE[1], ""
-    else:
-        low, high, unit = DESIGN_RANGES[name]
-    above = value >= high if name.endswith("_deg") else value > high
-    if value < low or above:
-        closing = ")" if name.endswith("_deg") else "]"
-        unit = f" {unit}" if unit else ""
-        return f"{value:g}{unit} is outside the range [{low:g}, {high:g}{closing}{unit}"
-    return None
 
 
 def _check_inputs(mach, design: dict, config: EngineConfig):

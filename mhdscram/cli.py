@@ -30,7 +30,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from . import __version__, interrupts, output
-from .analysis import MACH_RANGE, MODEL_SLOTS, evaluate, ignored_inputs, physics_options
+from .analysis import MODEL_SLOTS, evaluate, ignored_inputs, physics_options
 from .flow.atmosphere import flight_condition
 from .components.inlet import inlet
 from .config import EngineConfig
@@ -39,7 +39,7 @@ from .gas.equilibrium import SEEDS
 from .report import STATION_COLUMNS, engine_summary, table, validation_report
 from .flow.state import FlowState
 from .gas.thermo import PerfectGas, ThermoOptions, air
-from .registry import BASE_CASE, INPUTS
+from .registry import BASE_CASE, INPUTS, MACH_RANGE, range_issue
 
 GAS_MODELS = ("thesis", "thermally-perfect", "calorically-perfect")
 EXIT_CODES = ("exit codes: 0 done; 1 bad input (one line per problem); 2 not converged or "
@@ -179,7 +179,6 @@ def _station(state: FlowState, **extra) -> dict:
 
 def cmd_inlet(args) -> int:
     """Freestream and both post-shock stations of the two-shock inlet (section 4.2)."""
-    from .analysis import range_issue
 
     reason = range_issue("mach", args.mach)
     if reason is not None:

@@ -38,7 +38,7 @@ from .gas.species import ATOMIC_WEIGHTS
 from .performance import ideal_isp, ideal_isp_fit, specific_impulses
 from .flow.state import STATION_FIELDS, FlowState
 from .gas.thermo import air
-from .registry import BASE_CASE, DESIGN
+from .registry import BASE_CASE, DESIGN, MACH_RANGE, range_issue
 
 STATIONS = ("freestream", "inlet_shock1", "inlet_exit", "combustor_entry", "combustor_exit",
             "generator_exit", "nozzle_closed_exit", "nozzle_exit")
@@ -412,7 +412,7 @@ class EngineFunction(ca.Function):
     Every design input has a default (:func:`design_defaults`), never 0; the inputs with
     none (NaN: the general function's ``mach``, a seeded plasma's ``seed_mass_fraction``)
     must be given. Called with numbers, a flight Mach number outside
-    :data:`~mhdscram.analysis.MACH_RANGE`, or an input with no default left out, raises
+    :data:`~mhdscram.registry.MACH_RANGE`, or an input with no default left out, raises
     :class:`~mhdscram.errors.InputError` naming it. In a symbolic graph the general
     function's outputs are NaN wherever ``mach`` lies outside that range (the model's
     atmosphere, inlet and combustor are not valid there), never a number. ``.call`` is
@@ -431,7 +431,6 @@ class EngineFunction(ca.Function):
 
 def _check_mach(mach) -> None:
     """InputError unless ``mach``, where it is a number, lies within MACH_RANGE."""
-    from .analysis import range_issue  # analysis builds on this module
     if isinstance(mach, (ca.MX, ca.SX)):
         return
     for value in np.ravel(mach.full() if isinstance(mach, ca.DM) else mach):
@@ -452,7 +451,6 @@ def _bound(mach: float, config: EngineConfig) -> EngineFunction:
 
 def _checked_general(config: EngineConfig) -> EngineFunction:
     """The general function with its defaults, NaN outside the Mach range (symbolic use)."""
-    from .analysis import MACH_RANGE
     general = _general(config)
     inputs = general.mx_in()
     inside = nx.logical_and(inputs[0] >= MACH_RANGE[0], inputs[0] <= MACH_RANGE[1])
@@ -476,7 +474,7 @@ def engine_function(mach=None, config: EngineConfig = EngineConfig()) -> EngineF
     evaluation. ``engine_function(mach, config)`` is the same function with ``mach``
     bound (design inputs only), a cheap wrapper; the last
     :data:`~mhdscram.numerics.SOLVER_CACHE_SIZE` are kept. A ``mach`` outside
-    :data:`~mhdscram.analysis.MACH_RANGE` raises :class:`~mhdscram.errors.InputError`.
+    :data:`~mhdscram.registry.MACH_RANGE` raises :class:`~mhdscram.errors.InputError`.
 
     A design input left out of a call takes its :func:`design_defaults` value (the
     thesis' base case); the general function needs ``mach`` (:class:`EngineFunction`).

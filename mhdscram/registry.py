@@ -15,6 +15,8 @@ its bound applies to at every station.
 
 from __future__ import annotations
 
+import math
+import numbers
 from dataclasses import dataclass
 
 
@@ -69,6 +71,32 @@ DESIGN = tuple(INPUTS)
 
 BASE_CASE = {name: i.base for name, i in INPUTS.items()}
 """The thesis' MHD base case (section 5)."""
+
+
+MACH_RANGE = (7.0, 20.0)
+"""Flight Mach numbers the model accepts (the thesis studies 8-16; below M7 the combustor
+chokes for every design the choke rule reaches: docs/model-notes.md, Flight Mach range)."""
+
+DESIGN_RANGES = {name: (i.lower, i.upper, "" if i.unit == "-" else i.unit)
+                 for name, i in INPUTS.items()}
+"""Physical range of each design input: (lowest, highest, unit), from the input registry;
+angles below the highest."""
+
+
+def range_issue(name, value):
+    """Why ``value`` is not a valid ``name`` (a design input or ``mach``), or None."""
+    if not isinstance(value, numbers.Real) or isinstance(value, bool) or not math.isfinite(value):
+        return f"must be a finite number, got {value!r}"
+    if name == "mach":
+        low, high, unit = MACH_RANGE[0], MACH_RANGE[1], ""
+    else:
+        low, high, unit = DESIGN_RANGES[name]
+    above = value >= high if name.endswith("_deg") else value > high
+    if value < low or above:
+        closing = ")" if name.endswith("_deg") else "]"
+        unit = f" {unit}" if unit else ""
+        return f"{value:g}{unit} is outside the range [{low:g}, {high:g}{closing}{unit}"
+    return None
 
 
 @dataclass(frozen=True)
@@ -176,5 +204,6 @@ def outputs_table() -> str:
     return "\n".join(lines)
 
 
-__all__ = ["BASE_CASE", "DESIGN", "INPUTS", "Input", "OUTPUTS", "Output", "PATH_CONSTRAINTS",
-           "inputs_table", "outputs_table", "reference"]
+__all__ = ["BASE_CASE", "DESIGN", "DESIGN_RANGES", "INPUTS", "Input", "MACH_RANGE", "OUTPUTS",
+           "Output", "PATH_CONSTRAINTS", "inputs_table", "outputs_table", "range_issue",
+           "reference"]

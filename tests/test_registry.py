@@ -6,7 +6,8 @@ import pathlib
 import pytest
 
 from mhdscram import registry
-from mhdscram.analysis import DESIGN_RANGES, SCALARS, range_issue
+from mhdscram.analysis import SCALARS
+from mhdscram.registry import DESIGN_RANGES, range_issue
 from mhdscram.cli import _parser
 from mhdscram.engine import BASE_CASE, DESIGN
 

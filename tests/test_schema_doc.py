@@ -3,7 +3,7 @@
 import pathlib
 import re
 
-from mhdscram.analysis import MACH_RANGE
+from mhdscram.registry import MACH_RANGE
 from mhdscram.design.problem import MAX_STEPS
 from mhdscram.registry import INPUTS
 

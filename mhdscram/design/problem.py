@@ -24,11 +24,11 @@ from typing import Callable
 
 import yaml
 
-from ..analysis import MACH_RANGE, SCALARS, ignored_inputs, range_issue
+from ..analysis import SCALARS, ignored_inputs
 from ..components.models import SeededConductivity
 from ..config import EngineConfig
 from ..errors import MhdscramError
-from ..registry import BASE_CASE, DESIGN, INPUTS, PATH_CONSTRAINTS
+from ..registry import BASE_CASE, DESIGN, INPUTS, MACH_RANGE, PATH_CONSTRAINTS, range_issue
 from ..registry import OUTPUTS as OUTPUT_REGISTRY
 
 SCHEMA_VERSION = 1
@@ -563,7 +563,7 @@ def _model_issues(p: Problem, config: EngineConfig) -> list:
                            "with a positive lower bound or give fixed.seed_mass_fraction"))
         for name in ignored_inputs(config):
             if name in variables:
-                issues.append((f"design_variables.{name}", f"is not used by conductivity_model "
+                issues.append((f"design_variables.{name}", "is not used by conductivity_model "
                                "'seeded' (sigma comes from the plasma); remove it"))
     named = [(f"objective.{p.sense}", p.objective)]
     named += [(f"constraints.{c.name}", c.name) for c in p.constraints]
