@@ -447,12 +447,20 @@ def _load(path: Path) -> ca.Function | None:
         return None
 
 
-def _alive(pid: int) -> bool:
+def process_alive(pid: int) -> bool:
+    """Whether process ``pid`` is running (neither ended nor a zombie; another user's
+    process counts as running)."""
     try:
+        state = Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()[0]
+        return state not in ("Z", "X")
+    except (OSError, IndexError):
+        if Path("/proc/self").is_dir():
+            return False
+    try:  # no /proc (macOS): a zombie counts as running
         os.kill(pid, 0)
     except ProcessLookupError:
         return False
-    except PermissionError:  # another user's process
+    except OSError:  # another user's process
         return True
     return True
 
@@ -469,7 +477,7 @@ def _at_exit():
     root = directory() / "build"
     for other in root.glob("load-*-*") if root.is_dir() else ():
         pid = other.name.split("-")[1]
-        if pid.isdigit() and not _alive(int(pid)):
+        if pid.isdigit() and not process_alive(int(pid)):
             shutil.rmtree(other, ignore_errors=True)
     _remove_stale_build_files()
 

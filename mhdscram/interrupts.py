@@ -33,6 +33,7 @@ import time
 from pathlib import Path
 
 from . import output
+from .cache import process_alive
 
 SIGNALS = {signal.SIGINT: "interrupted", signal.SIGTERM: "terminated"}
 """The signals a command is ended by, and the word its one line uses for each."""
@@ -145,21 +146,6 @@ def descendants(pid: int) -> list:
     return found
 
 
-def _alive(pid: int) -> bool:
-    """Whether ``pid`` is running (neither ended nor a zombie)."""
-    try:
-        state = Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()[0]
-        return state not in ("Z", "X")
-    except (OSError, IndexError):
-        if Path("/proc/self").is_dir():
-            return False
-    try:  # no /proc (macOS): a zombie counts as running until STOP_WAIT
-        os.kill(pid, 0)
-    except OSError:
-        return False
-    return True
-
-
 def _tracker(pid: int) -> bool:
     """Whether ``pid`` is multiprocessing's resource tracker (it ends by itself, cleaning
     up, when its parent has ended)."""
@@ -179,7 +165,7 @@ def stop(pids: list) -> None:
         for pid in pids:
             with contextlib.suppress(OSError):  # not a direct child: its parent reaps it
                 os.waitpid(pid, os.WNOHANG)
-        if not any(_alive(pid) for pid in pids):
+        if not any(process_alive(pid) for pid in pids):
             return
         time.sleep(0.02)
     for pid in pids:

@@ -27,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .cache import process_alive
 from .errors import MhdscramError
 
 MARKER = ".mhdscram.json"
@@ -166,22 +167,12 @@ if hasattr(os, "register_at_fork"):
     os.register_at_fork(after_in_child=_forget_locks)
 
 
-def _running(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except OSError:  # another user's process
-        return True
-    return True
-
-
 def _remove_spares(folder: Path) -> None:
     """Remove the temporary files (:func:`temporary`) of writers that have ended (a
     ``kill -9``, a power cut) from the folder this process has just locked."""
     for spare in folder.glob(".*.tmp"):
         pid = spare.name.rsplit(".", 2)[-2]
-        if pid.isdigit() and int(pid) != os.getpid() and not _running(int(pid)):
+        if pid.isdigit() and int(pid) != os.getpid() and not process_alive(int(pid)):
             with contextlib.suppress(OSError):
                 spare.unlink()
 
