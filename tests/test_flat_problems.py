@@ -17,7 +17,6 @@ exact models' difference at both designs plus 1e-5 relative (IPOPT's tolerance a
 search's last step). The thesis model only, and few variables, to keep it cheap.
 """
 
-import itertools
 from dataclasses import dataclass, field
 from functools import lru_cache
 
@@ -25,6 +24,7 @@ import numpy as np
 import pytest
 
 import mhdscram as ms
+from exhaustive import feasible, grid_and_compass
 from mhdscram.design.core import Constraint
 from mhdscram.design.problem import Bound, DesignVariable, MultiPointProblem, Problem
 from mhdscram.registry import BASE_CASE
@@ -32,7 +32,6 @@ from mhdscram.registry import BASE_CASE
 BOX = {"magnetic_field": (0.0, 2.5), "load_factor": (1.0, 3.0),
        "generator_angle_deg": (0.0, 15.0)}
 START = {"magnetic_field": 1.0, "load_factor": 1.6, "generator_angle_deg": 0.0}
-CHOKING = {"min_mach_combustor": (1.1, None), "min_mach_generator": (1.02, None)}
 GRID_POINTS = {1: 21, 2: 9, 3: 6}
 FEASIBILITY = 1e-4
 SLACK = 1e-5
@@ -114,16 +113,6 @@ EQUALITY = Case("m10-power-equality", 10, ("magnetic_field", "generator_angle_de
 upper bound alone, which its optimum meets with equality (checked)."""
 
 
-def _feasible(result, constraints, slack=0.0):
-    for name, (lower, upper) in {**CHOKING, **constraints}.items():
-        value = getattr(result, name)
-        if lower is not None and value < lower - slack * abs(lower):
-            return False
-        if upper is not None and value > upper + slack * abs(upper):
-            return False
-    return True
-
-
 def _evaluate(case, design: dict, formulation="exact"):
     return ms.evaluate(case.mach, **{**BASE_CASE, **case.fixed, **design}, choke_rule=False,
                        config=ms.EngineConfig(formulation=formulation))
@@ -140,7 +129,7 @@ def _exact(case, point, constraints):
         r = _evaluate(case, dict(zip(case.variables, point)))
     except ms.ModelLimitError:
         return -np.inf
-    return _sign(case) * getattr(r, case.objective) if _feasible(r, constraints) else -np.inf
+    return _sign(case) * getattr(r, case.objective) if feasible(r, constraints) else -np.inf
 
 
 def _gap(case, design: dict):
@@ -155,25 +144,9 @@ def search(case, constraints_key=None):
     constraints = dict(constraints_key) if constraints_key is not None else case.constraints
     lows = np.array([case.bounds(v)[0] for v in case.variables])
     highs = np.array([case.bounds(v)[1] for v in case.variables])
-    n = GRID_POINTS[int(np.sum(highs > lows))]  # a variable between equal bounds: one value
-    grid = itertools.product(*[np.linspace(lo, hi, n if hi > lo else 1)
-                               for lo, hi in zip(lows, highs)])
-    best, x = max(((_exact(case, p, constraints), np.array(p)) for p in grid),
-                  key=lambda fx: fx[0])
+    best, x = grid_and_compass(lambda p: _exact(case, p, constraints), lows, highs,
+                               GRID_POINTS[int(np.sum(highs > lows))])
     assert np.isfinite(best), f"{case.name}: no feasible grid point"
-    step = (highs - lows) / (n - 1) / 2
-    while np.any(step > 1e-3 * (highs - lows)):
-        moved = False
-        for i, sign in itertools.product(range(len(x)), (1.0, -1.0)):
-            if step[i] == 0.0:
-                continue
-            trial = x.copy()
-            trial[i] = np.clip(trial[i] + sign * step[i], lows[i], highs[i])
-            value = _exact(case, tuple(trial), constraints)
-            if value > best:
-                best, x, moved = value, trial, True
-        if not moved:
-            step = step / 2
     return best, dict(zip(case.variables, x))
 
 
@@ -186,7 +159,7 @@ def _check(case, r, best, at):
     assert r.success and r.status == "Solve_Succeeded", (r.status, r.iterations)
     assert r.iterations < case.problem().max_iter
     assert r.engine is not None, r.exact_error
-    assert _feasible(r.engine, case.constraints, FEASIBILITY)
+    assert feasible(r.engine, case.constraints, FEASIBILITY)
     found = _sign(case) * getattr(r.engine, case.objective)
     allowed = _gap(case, r.design) + _gap(case, at) + SLACK * abs(best)
     print(f"{case.name}: {r.iterations} iterations, {sum(r.timings.values()):.1f} s, "
@@ -249,7 +222,7 @@ def test_a_multi_point_peak_objective_solves_at_each_points_optimum(aggregate):
     assert len(core.built_nlp(problem)[0].epigraph_sizes) == (2 if aggregate == "mean" else 1)
     searched = [search(CASES[0]), search(M14_PEAK)]
     for case, point, (best, at) in zip((CASES[0], M14_PEAK), r.points, searched):
-        assert _feasible(point.engine, case.constraints, FEASIBILITY)
+        assert feasible(point.engine, case.constraints, FEASIBILITY)
         allowed = _gap(case, point.design) + _gap(case, at) + SLACK * abs(best)
         if aggregate == "mean" or case is M14_PEAK:
             assert -point.objective_exact >= best - allowed, (case.name, point.design)
@@ -330,7 +303,7 @@ def test_a_constant_objective_solves_at_a_feasible_design():
     r = ms.optimise(case.problem(), objective=constant)
     assert r.success and r.status == "Solve_Succeeded", (r.status, r.iterations)
     assert r.iterations < case.problem().max_iter and r.objective == 1.0
-    assert _feasible(r.engine, case.constraints, FEASIBILITY)
+    assert feasible(r.engine, case.constraints, FEASIBILITY)
 
 
 def stations(outputs, design):

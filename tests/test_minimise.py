@@ -15,7 +15,6 @@ scaled objective and the search's last step; the reference, not the value, becau
 lowest power is 0).
 """
 
-import itertools
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -24,13 +23,13 @@ import numpy as np
 import pytest
 
 import mhdscram as ms
+from exhaustive import feasible, grid_and_compass
 from mhdscram.design.problem import Bound, DesignVariable, Problem
 from mhdscram.registry import reference
 
 MACH = 12.0
 BOX = {"magnetic_field": (0.0, 2.5), "load_factor": (1.0, 3.0)}
 START = {"magnetic_field": 0.5, "load_factor": 1.6}
-CHOKING = {"min_mach_combustor": (1.1, None), "min_mach_generator": (1.02, None)}
 GRID_POINTS = {1: 26, 2: 11}
 FEASIBILITY = 1e-4
 SLACK = 1e-5
@@ -72,46 +71,24 @@ def _evaluate(design: dict, formulation="exact"):
                        config=ms.EngineConfig(formulation=formulation))
 
 
-def _feasible(result, case, slack=0.0):
-    for name, (lower, upper) in {**CHOKING, **case.constraints}.items():
-        value = getattr(result, name)
-        if lower is not None and value < lower - slack * abs(lower):
-            return False
-        if upper is not None and value > upper + slack * abs(upper):
-            return False
-    return True
-
-
 def _exact(case, point):
     """The objective at ``point`` (case.variables' order), +inf where infeasible."""
     try:
         r = _evaluate(dict(zip(case.variables, point)))
     except ms.ModelLimitError:
         return np.inf
-    return getattr(r, case.objective) if _feasible(r, case) else np.inf
+    return getattr(r, case.objective) if feasible(r, case.constraints) else np.inf
 
 
 @lru_cache(maxsize=None)
 def search(case):
     """(lowest objective, design) of the exact model: grid, then compass search."""
-    lows = np.array([BOX[v][0] for v in case.variables])
-    highs = np.array([BOX[v][1] for v in case.variables])
-    n = GRID_POINTS[len(lows)]
-    grid = itertools.product(*[np.linspace(lo, hi, n) for lo, hi in zip(lows, highs)])
-    best, x = min(((_exact(case, p), np.array(p)) for p in grid), key=lambda fx: fx[0])
-    assert np.isfinite(best), f"{case.name}: no feasible grid point"
-    step = (highs - lows) / (n - 1) / 2
-    while np.any(step > 1e-3 * (highs - lows)):
-        moved = False
-        for i, sign in itertools.product(range(len(x)), (1.0, -1.0)):
-            trial = x.copy()
-            trial[i] = np.clip(trial[i] + sign * step[i], lows[i], highs[i])
-            value = _exact(case, tuple(trial))
-            if value < best:
-                best, x, moved = value, trial, True
-        if not moved:
-            step = step / 2
-    return best, dict(zip(case.variables, x))
+    highest, x = grid_and_compass(lambda p: -_exact(case, p),
+                                  [BOX[v][0] for v in case.variables],
+                                  [BOX[v][1] for v in case.variables],
+                                  GRID_POINTS[len(case.variables)])
+    assert np.isfinite(highest), f"{case.name}: no feasible grid point"
+    return -highest, dict(zip(case.variables, x))
 
 
 def _gap(case, design: dict) -> float:
@@ -124,7 +101,7 @@ def test_a_minimised_objective_is_at_least_as_low_as_the_exhaustive_search(case)
     r = ms.optimise(case.problem())
     assert r.success, r.status
     assert r.sense == "minimize" and r.engine is not None, r.exact_error
-    assert _feasible(r.engine, case, FEASIBILITY)
+    assert feasible(r.engine, case.constraints, FEASIBILITY)
     best, at = search(case)
     found = getattr(r.engine, case.objective)
     allowed = _gap(case, r.design) + _gap(case, at) + SLACK * reference(case.objective)

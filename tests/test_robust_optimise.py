@@ -25,7 +25,6 @@ Tolerances, from measurements:
   and the search's last step; nothing else.
 """
 
-import itertools
 from dataclasses import dataclass, field
 from functools import lru_cache
 
@@ -34,13 +33,13 @@ import pytest
 import yaml
 
 import mhdscram as ms
+from exhaustive import feasible, grid_and_compass
 
 BOX = {"magnetic_field": (0.0, 2.5), "load_factor": (1.0, 3.0),
        "generator_angle_deg": (0.0, 15.0), "combustor_angle_deg": (0.0, 5.0),
        "seed_mass_fraction": (1e-4, 0.03)}
 BASE = {"magnetic_field": 0.5, "load_factor": 1.6, "generator_angle_deg": 0.0,
         "conductivity": 100.0, "combustor_angle_deg": 0.0}
-CHOKING = {"min_mach_combustor": (1.1, None), "min_mach_generator": (1.02, None)}
 GRID_POINTS = {1: 26, 2: 11, 3: 7}
 FEASIBILITY = 1e-4
 SLACK = 1e-5
@@ -131,17 +130,6 @@ CASES = [
 ]
 
 
-def _feasible(result, case, slack=0.0):
-    """Every bound of the case (and the default choking limits) on an EngineResult."""
-    for name, (lower, upper) in {**CHOKING, **case.constraints}.items():
-        value = getattr(result, name)
-        if lower is not None and value < lower - slack * abs(lower):
-            return False
-        if upper is not None and value > upper + slack * abs(upper):
-            return False
-    return True
-
-
 def _evaluate(case, design: dict, formulation="exact"):
     return ms.evaluate(case.mach, **{**case.base, **design}, choke_rule=False,
                        config=case.config(formulation))
@@ -153,7 +141,7 @@ def _exact(case, point):
         r = _evaluate(case, dict(zip(case.variables, point)))
     except ms.ModelLimitError:
         return -np.inf
-    return getattr(r, case.objective) if _feasible(r, case) else -np.inf
+    return getattr(r, case.objective) if feasible(r, case.constraints) else -np.inf
 
 
 def _gap(case, design: dict):
@@ -165,23 +153,11 @@ def _gap(case, design: dict):
 @lru_cache(maxsize=None)
 def search(case):
     """(best objective, design) of the exact model: grid, then compass search."""
-    lows = np.array([case.bounds(v)[0] for v in case.variables])
-    highs = np.array([case.bounds(v)[1] for v in case.variables])
-    n = GRID_POINTS[len(lows)]
-    grid = itertools.product(*[np.linspace(lo, hi, n) for lo, hi in zip(lows, highs)])
-    best, x = max(((_exact(case, p), np.array(p)) for p in grid), key=lambda fx: fx[0])
+    best, x = grid_and_compass(lambda p: _exact(case, p),
+                               [case.bounds(v)[0] for v in case.variables],
+                               [case.bounds(v)[1] for v in case.variables],
+                               GRID_POINTS[len(case.variables)])
     assert np.isfinite(best), f"{case.name}: no feasible grid point"
-    step = (highs - lows) / (n - 1) / 2
-    while np.any(step > 1e-3 * (highs - lows)):
-        moved = False
-        for i, sign in itertools.product(range(len(x)), (1.0, -1.0)):
-            trial = x.copy()
-            trial[i] = np.clip(trial[i] + sign * step[i], lows[i], highs[i])
-            value = _exact(case, tuple(trial))
-            if value > best:
-                best, x, moved = value, trial, True
-        if not moved:
-            step = step / 2
     return best, dict(zip(case.variables, x))
 
 
@@ -234,7 +210,7 @@ def test_a_choked_start_is_moved_out_of_the_choked_region(case, tmp_dir):
 def _check_against_search(case, r):
     assert r.success, r.status
     assert r.engine is not None, r.exact_error
-    assert _feasible(r.engine, case, FEASIBILITY)
+    assert feasible(r.engine, case.constraints, FEASIBILITY)
     best, at = search(case)
     found = getattr(r.engine, case.objective)
     allowed = _gap(case, r.design) + _gap(case, at) + SLACK * abs(best)
