@@ -308,7 +308,7 @@ def test_bound_is_active_in_a_one_point_design(design_config, bound, field):
 
 
 def test_magnet_mass_without_a_specific_stored_energy_is_an_error(design_config):
-    with pytest.raises(ms.MhdscramError, match="magnet_mass needs EngineConfig.magnet_specific"):
+    with pytest.raises(ms.MhdscramError, match="magnet_mass needs .*magnet_specific_stored_energy"):
         solve(_problem(name="magnet_mass", upper=100.0), config=design_config)
 
 
