@@ -441,6 +441,22 @@ def test_every_bad_physics_option_is_reported_at_once(tmp_path, capsys):
                      "'K', 'Cs', not 'Na'"
 
 
+def test_an_option_that_needs_another_is_checked_with_it(tmp_path, capsys):
+    """Options checked together: a sheath drop beside its loss model, sections beside the
+    wiring they load, pass; the loss model without its drop is one line naming the drop."""
+    together = SEEDED.replace("combustor_steps: 50", "combustor_steps: 50\n"
+                              "  electrode_losses: sheath\n  electrode_sheath_drop: 100.0\n"
+                              "  electrode_sections: 2")
+    code, err, _ = _check(tmp_path, capsys, together)
+    assert (code, err) == (0, [])
+    alone = SEEDED.replace("combustor_steps: 50",
+                           "combustor_steps: 50\n  electrode_losses: sheath")
+    code, err, path = _check(tmp_path, capsys, alone, name="q.yaml")
+    assert code == 1 and len(err) == 1
+    assert err[0].startswith(f"{path}:")
+    assert ": physics: electrode_losses='sheath' needs electrode_sheath_drop [V]" in err[0]
+
+
 def test_huge_sweeps_are_refused_at_once_without_forming_their_points(tmp_path, capsys):
     head = "schema_version: 1\nname: huge\nmode: evaluate\nbase: {mach: 10}\nparameters:\n"
     values = "[" + ", ".join(str(1.0 + i / 1000) for i in range(1000)) + "]"
