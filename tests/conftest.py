@@ -30,3 +30,17 @@ def default_sigint() -> None:
     in a script) inherits SIGINT ignored, and Python then installs no KeyboardInterrupt
     handler: the interrupt would never arrive and the test would hang, not test."""
     signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
+def assert_jacobian_matches_central_differences(value, jacobian, x0, rel_step=1e-5, rtol=1e-5):
+    """The CasADi Jacobian ``jacobian(x0)`` equals central differences of ``value`` in each
+    input, with steps ``rel_step`` of each component of ``x0`` (none zero), to ``rtol``."""
+    import numpy as np
+
+    x0 = np.asarray(x0, float)
+    analytic = np.array(jacobian(x0))
+    for i in range(x0.size):
+        step = np.eye(x0.size)[i] * rel_step * x0[i]
+        numeric = (np.array(value(x0 + step)) - np.array(value(x0 - step))).ravel() / (
+            2 * step[i])
+        np.testing.assert_allclose(analytic[:, i], numeric, rtol=rtol)

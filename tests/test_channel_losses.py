@@ -24,6 +24,7 @@ from mhdscram.flow import walls
 from mhdscram.flow.state import FlowState
 from mhdscram.gas.species import ATOMIC_WEIGHTS
 from mhdscram.gas.thermo import Mixture
+from conftest import assert_jacobian_matches_central_differences
 
 WIRINGS = tuple(el.WIRINGS)
 STATION = dict(conductivity=8.0, hall_parameter=0.55, velocity=2427.0, magnetic_field=0.86,
@@ -274,13 +275,7 @@ def test_lossy_generator_derivatives_match_central_differences():
     g = _march(config, magnetic_field=x[0], load_factor=x[1], angle=x[2])
     y = ca.vertcat(*[g.integral(name) for name in ("em_heat", "em_work", "wall_heat")])
     value, jac = ca.Function("v", [x], [y]), ca.Function("j", [x], [ca.jacobian(y, x)])
-    x0 = np.array([0.86, 1.353, math.radians(10.0)])
-    analytic = np.array(jac(x0))
-    for i in range(3):
-        step = np.eye(3)[i] * 1e-5 * x0[i]
-        numeric = (np.array(value(x0 + step)) - np.array(value(x0 - step))).ravel() / (
-            2 * step[i])
-        np.testing.assert_allclose(analytic[:, i], numeric, rtol=1e-5)
+    assert_jacobian_matches_central_differences(value, jac, np.array([0.86, 1.353, math.radians(10.0)]))
 
 
 def _seeded_march(wall):

@@ -19,6 +19,7 @@ from mhdscram.config import EngineConfig
 from mhdscram.flow.state import FlowState
 
 from test_channel_losses import ArrheniusConductivity, _entry
+from conftest import assert_jacobian_matches_central_differences
 
 B, ETA, THETA, LENGTH, UPSTREAM = 0.86, 1.353, math.radians(10.0), 2.0, 0.5
 LOSSES = {"none": {}, "sheath": dict(electrode_sheath_drop=20.0),
@@ -158,13 +159,7 @@ def test_section_derivatives_match_central_differences(wiring):
     g = _march(config, magnetic_field=x[0], load_factor=x[1], angle=x[2])
     y = ca.vertcat(*[g.integral(name) for name in ("em_heat", "em_work", "wall_heat")])
     value, jac = ca.Function("v", [x], [y]), ca.Function("j", [x], [ca.jacobian(y, x)])
-    x0 = np.array([B, ETA, THETA])
-    analytic = np.array(jac(x0))
-    for i in range(3):
-        step = np.eye(3)[i] * 1e-5 * x0[i]
-        numeric = (np.array(value(x0 + step)) - np.array(value(x0 - step))).ravel() / (
-            2 * step[i])
-        np.testing.assert_allclose(analytic[:, i], numeric, rtol=1e-5)
+    assert_jacobian_matches_central_differences(value, jac, np.array([B, ETA, THETA]))
 
 
 def test_sections_need_a_loaded_wiring_and_enough_steps():
