@@ -5,7 +5,7 @@ import time
 import numpy as np
 import pytest
 
-from mhdscram.studies.figures import (DELIVERED, FIGURES, angle_optimum, ideal_isp_fit, main_figures,
+from mhdscram.studies.figures import (DELIVERED, FIGURES, angle_optimum, ideal_isp_fit,
                               make_figures, run_figure_sweeps, thesis_fits)
 from mhdscram.studies.sweep import Sweep, run_sweep
 
@@ -48,7 +48,6 @@ def test_figures_command_reuses_the_sweeps(figures, capsys):
     out, _, _ = figures
     assert main(["figures", "-o", str(out)]) == 0
     assert "wrote 26 figures" in capsys.readouterr().out
-    assert main_figures(out, progress=False) == 0
 
 
 def _curve(result, x, y, **where):

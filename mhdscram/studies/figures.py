@@ -22,8 +22,6 @@ The sweeps' own files (``points.csv``, ``points.json``) are kept under
 
 from __future__ import annotations
 
-import sys
-import time
 from importlib import resources
 from pathlib import Path
 
@@ -462,25 +460,6 @@ def make_figures(output_dir, *, jobs: int = 1, progress: bool = True, sweeps_dir
     return draw_figures(results, figure_files(out), workers)
 
 
-def main_figures(output=None, jobs: int = 1, progress: bool = True) -> int:
-    """``mhdscram figures [-o DIR] [--jobs N]``: exit code 0, or 1 on an error."""
-    from ..errors import MhdscramError
-
-    out = Path(output) if output else Path("results") / "thesis-figures"
-    start = time.perf_counter()
-    try:
-        files = make_figures(out, jobs=jobs, progress=progress)
-    except KeyboardInterrupt:
-        print("mhdscram figures: interrupted; the finished points are kept, run again to "
-              "resume", file=sys.stderr)
-        return 130
-    except (MhdscramError, OSError) as error:
-        print(f"mhdscram figures: error: {error}", file=sys.stderr)
-        return 1
-    print(f"wrote {len(files)} figures to {out} in {time.perf_counter() - start:.1f} s")
-    return 0
-
-
 __all__ = ["FIGURES", "SWEEPS", "angle_optimum", "draw_figures",
-           "figure_files", "ideal_isp_fit", "main_figures", "make_figures", "run_figure_sweeps",
+           "figure_files", "ideal_isp_fit", "make_figures", "run_figure_sweeps",
            "thesis_fits"]

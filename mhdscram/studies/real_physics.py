@@ -24,7 +24,6 @@ figures --real-physics``).
 
 from __future__ import annotations
 
-import time
 from dataclasses import replace
 from pathlib import Path
 
@@ -282,23 +281,7 @@ def write_study(output_dir, machs=MACHS, front_machs=MACHS,
     return written
 
 
-def main_real_physics(output) -> int:
-    """``mhdscram figures --real-physics [-o DIR]``: exit code 0, or 1 on an error."""
-    import sys
-
-    from ..errors import MhdscramError
-
-    start = time.perf_counter()
-    try:
-        files = write_study(output)
-    except (MhdscramError, OSError) as error:
-        print(f"mhdscram figures: error: {error}", file=sys.stderr)
-        return 1
-    print(f"wrote {len(files)} files to {output} in {time.perf_counter() - start:.1f} s")
-    return 0
-
-
 __all__ = ["FRONT_POINTS", "MACHS", "SEED", "conductivity_table", "front_figure",
-           "front_markdown", "front_table", "fronts", "main_real_physics", "markdown",
+           "front_markdown", "front_table", "fronts", "markdown",
            "no_mhd_table", "real_config", "real_front_problem", "summary_figure",
            "tables_figure", "wiring_table", "write_study"]
