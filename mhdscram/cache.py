@@ -631,16 +631,15 @@ def show_progress(label: str, expected: float | None) -> subprocess.Popen | None
     alone). It runs in a small process of its own, since a CasADi build holds the
     interpreter lock for its whole length, and ends when it reads the end of the pipe this
     process holds (this process gone); end it with :func:`finish_elsewhere` (``stop``).
-    Nothing is shown when standard error is no terminal, tqdm is missing, or the build is
+    Nothing is shown when standard error is no terminal or the build is
     expected to take less than :data:`PROGRESS_AFTER`."""
     if (expected is not None and expected < PROGRESS_AFTER) or not sys.stderr.isatty():
         return None
     try:
-        import tqdm  # noqa: F401  (only to know it is there)
         return subprocess.Popen([sys.executable, "-c", _PROGRESS, label,
                                  "-" if expected is None else f"{expected:.1f}"],
                                 stdin=subprocess.PIPE)
-    except (ImportError, OSError):
+    except OSError:
         return None
 
 
